@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(stplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STPLAN_BUILD_TESTS "Build the test suite" ON)
+option(STPLAN_BUILD_BENCH "Build the benchmarks" ON)
+
+if(STPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(box2d REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(cli)
+
+if(STPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Installation: the executable, the libraries, their public headers and a
+# CMake package so that another project can find_package(stplan).
+include(CMakePackageConfigHelpers)
+set(STPLAN_LIBRARIES stplan_planner stplan_io)
+foreach(lib stplan_sim stplan_render)
+  if(TARGET ${lib})
+    list(APPEND STPLAN_LIBRARIES ${lib})
+  endif()
+endforeach()
+install(TARGETS ${STPLAN_LIBRARIES}
+        EXPORT stplanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir planner/include planner/io/include sim/include render/include)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
+endforeach()
+install(EXPORT stplanTargets NAMESPACE stplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stplan)
+configure_package_config_file(cmake/stplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/stplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stplanConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/stplanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stplan)

@@ -1,0 +1,37 @@
+#include <iostream>
+#include <vector>
+
+#include "commands.h"
+#include "stplan/io/io.h"
+
+int main(int argc, char** argv) {
+  using namespace stplan::cli;
+  CLI::App app{"stplan: motion planning among moving polyhedral obstacles "
+               "(Shih, Lee & Gruver 1990) and physics validation of the plans"};
+  app.set_version_flag("--version", std::string("stplan ") + STPLAN_VERSION);
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, Action>> commands;
+  auto add = [&](Action (*make)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    Action action = make(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(action));
+  };
+  add(addCheckCommand);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    for (auto& [sub, action] : commands) {
+      if (sub->parsed()) return action();
+    }
+  } catch (const stplan::io::InputError& e) {
+    std::cerr << "stplan: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "stplan: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,135 @@
+#include "json_reader.h"
+
+#include <cmath>
+
+namespace stplan::io::internal {
+
+namespace {
+
+const char* typeName(const json& v) {
+  if (v.is_object()) return "an object";
+  if (v.is_array()) return "an array";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_null()) return "null";
+  return "something else";
+}
+
+}  // namespace
+
+json vecToJson(const planner::VecX& v) {
+  json a = json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json parseJson(const std::string& text, const std::string& what) {
+  // Depth is checked by a cheap scan first so that a deeply nested document
+  // never reaches the recursive parser.
+  int depth = 0, worst = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') worst = std::max(worst, ++depth);
+    else if (c == ']' || c == '}') --depth;
+  }
+  if (worst > Limits::kMaxDepth) {
+    throw InputError(what + ": nested deeper than " + std::to_string(Limits::kMaxDepth) + " levels");
+  }
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    std::size_t line = 1, column = 1;
+    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    for (std::size_t i = 0; i < end; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string msg = e.what();
+    const auto pos = msg.find("syntax error");
+    if (pos != std::string::npos) msg = msg.substr(pos);
+    throw InputError(what + ": invalid JSON at line " + std::to_string(line) + ", column " +
+                     std::to_string(column) + ": " + msg);
+  } catch (const json::exception& e) {
+    // Number overflow (1e999): not a finite number.
+    std::string msg = e.what();
+    const auto pos = msg.find("] ");
+    if (pos != std::string::npos) msg = msg.substr(pos + 2);
+    throw InputError(what + ": invalid JSON: " + msg + " (numbers must be finite)");
+  }
+}
+
+void Node::fail(const std::string& problem) const {
+  throw InputError((path_.empty() ? std::string("(document)") : path_) + ": " + problem);
+}
+
+void Node::expectObject(std::initializer_list<const char*> allowed) const {
+  if (!value_.is_object()) fail(std::string("must be an object, not ") + typeName(value_));
+  for (const auto& item : value_.items()) {
+    bool known = false;
+    for (const char* k : allowed) known = known || item.key() == k;
+    if (!known) {
+      std::string keys;
+      for (const char* k : allowed) keys += std::string(keys.empty() ? "" : ", ") + k;
+      Node(item.value(), path_.empty() ? item.key() : path_ + "." + item.key())
+          .fail("unknown key (allowed here: " + keys + ")");
+    }
+  }
+}
+
+void Node::failAt(const char* key, const std::string& problem) const {
+  Node(value_, path_.empty() ? key : path_ + "." + key).fail(problem);
+}
+
+Node Node::at(const char* key) const {
+  if (!value_.contains(key)) failAt(key, "missing");
+  return Node(value_.at(key), path_.empty() ? key : path_ + "." + key);
+}
+
+Node Node::at(std::size_t i) const {
+  return Node(value_.at(i), path_ + "[" + std::to_string(i) + "]");
+}
+
+double Node::number() const {
+  if (!value_.is_number()) fail(std::string("must be a number, not ") + typeName(value_));
+  const double v = value_.get<double>();
+  if (!std::isfinite(v)) fail("must be finite");
+  return v;
+}
+
+std::string Node::string() const {
+  if (!value_.is_string()) fail(std::string("must be a string, not ") + typeName(value_));
+  return value_.get<std::string>();
+}
+
+std::size_t Node::arraySize(std::size_t min, std::size_t max) const {
+  if (!value_.is_array()) fail(std::string("must be an array, not ") + typeName(value_));
+  const std::size_t n = value_.size();
+  if (n < min) fail("must have at least " + std::to_string(min) + " entries, has " + std::to_string(n));
+  if (n > max) fail("must have at most " + std::to_string(max) + " entries, has " + std::to_string(n));
+  return n;
+}
+
+planner::VecX Node::vec(int dim) const {
+  if (!value_.is_array()) fail(std::string("must be an array of numbers, not ") + typeName(value_));
+  if (static_cast<int>(value_.size()) != dim) {
+    fail("must have " + std::to_string(dim) + " entries (the workspace dimension), has " +
+         std::to_string(value_.size()));
+  }
+  planner::VecX v(dim);
+  for (int i = 0; i < dim; ++i) v[i] = at(static_cast<std::size_t>(i)).number();
+  return v;
+}
+
+}  // namespace stplan::io::internal

@@ -1,0 +1,1 @@
+# stplan::render — OSMesa rendering (see issue: OSMesa rendering).

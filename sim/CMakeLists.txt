@@ -1,0 +1,1 @@
+# stplan::sim — Box2D replay (see issue: Box2D replay validator).

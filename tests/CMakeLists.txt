@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test data (scenarios/ and tests/data/) is found through these paths.
+set(STPLAN_TEST_DEFS
+  STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STPLAN_BINARY="$<TARGET_FILE:stplan>")
+
+function(stplan_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${STPLAN_TEST_DEFS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+stplan_test(test_geometry
+  SOURCES planner/polytope_test.cpp planner/spacetime_test.cpp
+  LIBS stplan_planner stplan_io)
+stplan_test(test_checker
+  SOURCES planner/checker_test.cpp
+  LIBS stplan_planner stplan_io)
+stplan_test(test_io
+  SOURCES io/scenario_reader_test.cpp io/plan_io_test.cpp
+  LIBS stplan_planner stplan_io)
+stplan_test(test_cli
+  SOURCES cli/cli_test.cpp
+  LIBS stplan_planner stplan_io)
+add_dependencies(test_cli stplan)

@@ -1,0 +1,51 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "stplan/io/io.h"
+#include "test_util.h"
+
+namespace stplan::io {
+namespace {
+
+TEST(PlanIo, RoundTrip) {
+  planner::Plan plan;
+  plan.scenario = "figure4";
+  plan.status = planner::PlanStatus::kSolved;
+  plan.trajectory = test::traj({{0, 5, 0}, {1.25, 3.4, 1.1}, {4, 0, 2}});
+  plan.stats["plan_seconds"] = 0.002;
+  const std::string text = planToJson(plan);
+  const planner::Plan back = parsePlan(text, 2);
+  EXPECT_EQ(back.status, planner::PlanStatus::kSolved);
+  ASSERT_EQ(back.trajectory.size(), 3u);
+  EXPECT_DOUBLE_EQ(back.trajectory[1].t, 1.25);
+  EXPECT_DOUBLE_EQ(back.trajectory[1].x[1], 1.1);
+  EXPECT_DOUBLE_EQ(back.arrivalTime(), 4.0);
+  EXPECT_EQ(planToJson(back), text);
+}
+
+TEST(PlanIo, RowsMustMatchTheDimension) {
+  try {
+    parsePlan(R"({"format": "stplan-plan/1", "status": "solved", "trajectory": [[0, 1, 2], [1, 2]]})", 2);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "trajectory[1]: must be [t, x_1, ..., x_2] (3 numbers)");
+  }
+}
+
+TEST(Files, AtomicWriteLeavesNoTemporaryFile) {
+  const auto dir = test::tempDir("atomic");
+  const std::string path = (dir / "sub" / "x.json").string();
+  writeFileAtomic(path, "{}\n");
+  EXPECT_EQ(readFile(path), "{}\n");
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "sub")) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace stplan::io
