@@ -18,5 +18,6 @@ inline constexpr int kExitInvalid = 3;
 using Action = std::function<int()>;
 
 Action addCheckCommand(CLI::App& app);
+Action addPlanCommand(CLI::App& app);
 
 }  // namespace stplan::cli

@@ -7,6 +7,11 @@ add_library(stplan_planner
   src/spacetime.cpp
   src/segment_distance.cpp
   src/checker.cpp
+  src/lp.cpp
+  src/problem.cpp
+  src/sequence_lp.cpp
+  src/cell_search.cpp
+  src/planner.cpp
 )
 add_library(stplan::planner ALIAS stplan_planner)
 set_target_properties(stplan_planner PROPERTIES EXPORT_NAME planner POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,41 @@
+// A* over S-cells with the one-face-difference neighbourhood (Shih, Lee &
+// Gruver 1990, section 3), keyed by the exact LP over the whole cell
+// sequence so that no greedy waypoint choice ever loses a solution.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "problem.h"
+#include "sequence_lp.h"
+
+namespace stplan::planner::internal {
+
+struct SearchLimits {
+  std::chrono::steady_clock::time_point deadline;
+  long node_limit = 0;
+  std::function<bool()> should_stop;
+};
+
+enum class SearchStatus { kFound, kExhausted, kLimit };
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::kExhausted;
+  std::string reason;           ///< for kLimit: which limit
+  std::vector<VecX> points;     ///< space-time points z_0 (start), ..., (goal, T)
+  double value = 0.0;           ///< the LP objective of the plan
+  double root_bound = 0.0;      ///< the start cell's key: a lower bound on the objective
+  long nodes_expanded = 0;
+  long lps_solved = 0;
+  int cells_in_sequence = 0;
+};
+
+/// Searches for a cell sequence from the start to the goal. `accept`
+/// judges a complete candidate (the exact checker); a rejected candidate
+/// is dropped and the search goes on.
+SearchResult searchCells(const Problem& problem, const SearchLimits& limits,
+                         const std::function<bool(const std::vector<VecX>&)>& accept);
+
+}  // namespace stplan::planner::internal

@@ -1,0 +1,116 @@
+#include "stplan/planner/planner.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "cell_search.h"
+#include "problem.h"
+#include "stplan/planner/checker.h"
+
+namespace stplan::planner {
+
+namespace {
+
+// Extra inflation (m) beyond radius + safety_margin that absorbs LP rounding,
+// so that plans keep their margin in the exact checker.
+constexpr double kPlanningSlack = 2e-7;
+
+// Drops repeated points and points in the middle of a straight space-time run.
+Trajectory simplify(const std::vector<VecX>& points, int dim) {
+  Trajectory t;
+  for (const VecX& z : points) {
+    Waypoint w{z[dim], z.head(dim)};
+    if (!t.empty() && std::abs(w.t - t.back().t) <= 1e-12 && (w.x - t.back().x).norm() <= 1e-12) continue;
+    if (t.size() >= 2) {
+      const Waypoint& a = t[t.size() - 2];
+      const Waypoint& b = t.back();
+      const double span = w.t - a.t;
+      if (span > 0.0 && b.t > a.t && b.t < w.t) {
+        const VecX on_line = a.x + (w.x - a.x) * ((b.t - a.t) / span);
+        if ((on_line - b.x).norm() <= 1e-12) t.pop_back();
+      }
+    }
+    t.push_back(w);
+  }
+  return t;
+}
+
+}  // namespace
+
+Scenario applyOverrides(const Scenario& scenario, const PlannerOptions& options) {
+  Scenario sc = scenario;
+  if (options.vmax) sc.robot.vmax = *options.vmax;
+  if (options.speed_norm) sc.robot.speed_norm = *options.speed_norm;
+  if (options.objective) sc.objective.type = *options.objective;
+  if (options.final_time) sc.objective.final_time = *options.final_time;
+  if (sc.objective.type != ObjectiveType::kFixedTime) sc.objective.final_time.reset();
+  return sc;
+}
+
+Plan plan(const Scenario& scenario, const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scenario sc = applyOverrides(scenario, options);
+  Plan out;
+  out.scenario = sc.name;
+  out.objective = sc.objective;
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (sc.objective.type == ObjectiveType::kFixedTime && !sc.objective.final_time) {
+    out.status = PlanStatus::kFailed;
+    out.reason = "objective fixed_time needs a final_time";
+    return out;
+  }
+
+  std::string why_not;
+  const double inflation = sc.robot.radius + sc.robot.safety_margin + kPlanningSlack;
+  const internal::Problem problem = internal::buildProblem(sc, inflation, why_not);
+  out.stats["horizon"] = problem.horizon;
+  out.stats["obstacle_pieces"] = static_cast<double>(problem.pieces.size());
+  if (!why_not.empty()) {
+    out.status = PlanStatus::kInfeasible;
+    out.reason = why_not;
+    out.stats["plan_seconds"] = seconds();
+    return out;
+  }
+
+  internal::SearchLimits limits;
+  limits.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(options.time_limit_s));
+  limits.node_limit = options.node_limit;
+  limits.should_stop = options.should_stop;
+  Trajectory accepted;
+  auto accept = [&](const std::vector<VecX>& points) {
+    Trajectory t = simplify(points, sc.dim());
+    if (!checkTrajectory(sc, t).valid) return false;
+    accepted = std::move(t);
+    return true;
+  };
+  const internal::SearchResult r = internal::searchCells(problem, limits, accept);
+  out.stats["nodes_expanded"] = static_cast<double>(r.nodes_expanded);
+  out.stats["lps_solved"] = static_cast<double>(r.lps_solved);
+  out.stats["plan_seconds"] = seconds();
+  switch (r.status) {
+    case internal::SearchStatus::kFound:
+      out.status = PlanStatus::kSolved;
+      out.trajectory = std::move(accepted);
+      out.stats["cells_in_sequence"] = r.cells_in_sequence;
+      if (sc.objective.type == ObjectiveType::kMinTime) {
+        out.stats["lower_bound"] = r.root_bound;
+        const double arrival = out.arrivalTime();
+        out.stats["optimality_gap"] = arrival > 0.0 ? (arrival - r.root_bound) / arrival : 0.0;
+      }
+      break;
+    case internal::SearchStatus::kExhausted:
+      out.status = PlanStatus::kInfeasible;
+      out.reason = r.reason;
+      break;
+    case internal::SearchStatus::kLimit:
+      out.status = PlanStatus::kFailed;
+      out.reason = r.reason;
+      break;
+  }
+  return out;
+}
+
+}  // namespace stplan::planner

@@ -1,0 +1,194 @@
+#include "sequence_lp.h"
+
+#include <algorithm>
+
+#include "lp.h"
+
+namespace stplan::planner::internal {
+
+namespace {
+
+constexpr int kMaxLazyRounds = 200;
+
+bool hasRow(const std::vector<FaceRow>& rows, const FaceRow& r) {
+  return std::find(rows.begin(), rows.end(), r) != rows.end();
+}
+
+}  // namespace
+
+SequenceLp solveSequenceLp(const Problem& p, const std::vector<const Cell*>& cells,
+                           const std::vector<FaceRow>& hints, bool goal_in_last) {
+  const int d = p.dim;
+  const int z = d + 1;
+  const int k = static_cast<int>(cells.size()) - 1;  // waypoints z_1..z_k
+  const bool by_length = p.objective != ObjectiveType::kMinTime;
+  const double inf = LinearProgram::kInf;
+  LinearProgram lp;
+
+  // Columns: z_1..z_k, then T, then one length per segment (distance objectives).
+  for (int i = 1; i <= k; ++i) {
+    for (int c = 0; c < d; ++c) lp.addColumn(p.ws_min[c], p.ws_max[c], 0.0);
+    lp.addColumn(p.t_start, p.horizon, 0.0);
+  }
+  const int col_T = k * z;
+  double t_lo = std::max(p.t_start, p.t_goal_min), t_hi = p.horizon;
+  if (p.objective == ObjectiveType::kFixedTime) t_lo = t_hi = p.final_time;
+  // Min distance: the arrival time breaks ties among shortest paths, earliest first.
+  lp.addColumn(t_lo, t_hi, by_length ? (p.objective == ObjectiveType::kMinDistance ? 1e-6 : 0.0) : 1.0);
+  int col_len = -1;
+  if (by_length) {
+    col_len = lp.addColumn(0.0, inf, 1.0);
+    for (int i = 1; i <= k; ++i) lp.addColumn(0.0, inf, 1.0);
+  }
+
+  // Point i as columns (or constants for the start and the goal position).
+  auto x_col = [&](int i, int c) { return (i - 1) * z + c; };
+  auto t_col = [&](int i) { return i == k + 1 ? col_T : (i - 1) * z + d; };
+
+  // Speed rows for segment i -> i+1 (i = 0..k; point k+1 is (goal, T)):
+  //   dir . (x_{i+1} - x_i) - cap (t_{i+1} - t_i) <= 0
+  for (int i = 0; i <= k; ++i) {
+    for (const VecX& dir : p.speed.dirs) {
+      std::vector<int> cols;
+      std::vector<double> vals;
+      double rhs = 0.0;
+      for (int c = 0; c < d; ++c) {
+        if (dir[c] == 0.0) continue;
+        if (i + 1 <= k) {
+          cols.push_back(x_col(i + 1, c));
+          vals.push_back(dir[c]);
+        } else {
+          rhs -= dir[c] * p.goal[c];
+        }
+        if (i >= 1) {
+          cols.push_back(x_col(i, c));
+          vals.push_back(-dir[c]);
+        } else {
+          rhs += dir[c] * p.start[c];
+        }
+      }
+      cols.push_back(t_col(i + 1));
+      vals.push_back(-p.speed.cap);
+      if (i >= 1) {
+        cols.push_back(t_col(i));
+        vals.push_back(p.speed.cap);
+      } else {
+        rhs -= p.speed.cap * p.start[d];
+      }
+      lp.addRow(cols, vals, -inf, rhs);
+    }
+    // Time never runs backwards (implied by the per-axis rows, not by all).
+    if (i >= 1) lp.addRow({t_col(i + 1), t_col(i)}, {1.0, -1.0}, 0.0, inf);
+  }
+  // Length rows: len_i >= dir . (x_{i+1} - x_i).
+  if (by_length) {
+    for (int i = 0; i <= k; ++i) {
+      for (const VecX& dir : p.length_dirs) {
+        std::vector<int> cols{col_len + i};
+        std::vector<double> vals{1.0};
+        double rhs = 0.0;
+        for (int c = 0; c < d; ++c) {
+          if (i + 1 <= k) {
+            cols.push_back(x_col(i + 1, c));
+            vals.push_back(-dir[c]);
+          } else {
+            rhs += dir[c] * p.goal[c];
+          }
+          if (i >= 1) {
+            cols.push_back(x_col(i, c));
+            vals.push_back(dir[c]);
+          } else {
+            rhs -= dir[c] * p.start[c];
+          }
+        }
+        lp.addRow(cols, vals, rhs, inf);
+      }
+    }
+  }
+
+  // Face rows: a . z_i + b >= 0.
+  SequenceLp out;
+  auto addFaceRow = [&](const FaceRow& r) {
+    const SpaceTimeFace& f = p.pieces[r.piece].faces[r.face];
+    std::vector<int> cols;
+    std::vector<double> vals;
+    double rhs = -f.b;
+    for (int c = 0; c < d; ++c) {
+      if (f.a[c] == 0.0) continue;
+      if (r.point <= k) {
+        cols.push_back(x_col(r.point, c));
+        vals.push_back(f.a[c]);
+      } else {
+        rhs -= f.a[c] * p.goal[c];
+      }
+    }
+    if (f.a[d] != 0.0) {
+      cols.push_back(t_col(r.point));
+      vals.push_back(f.a[d]);
+    }
+    if (cols.empty()) {
+      if (rhs > kRowTolerance) out.feasible = false;  // a constant row that fails
+      return;
+    }
+    lp.addRow(cols, vals, rhs, inf);
+    out.rows.push_back(r);
+  };
+  out.feasible = true;
+  for (const FaceRow& r : hints) {
+    if (r.point <= k + (goal_in_last ? 1 : 0) && !hasRow(out.rows, r)) addFaceRow(r);
+  }
+  if (!out.feasible) return out;
+
+  auto pointAt = [&](const std::vector<double>& x, int i) {
+    VecX zz(z);
+    if (i <= k) {
+      for (int c = 0; c < z; ++c) zz[c] = x[(i - 1) * z + c];
+    } else {
+      zz.head(d) = p.goal;
+      zz[d] = x[col_T];
+    }
+    return zz;
+  };
+  const int n_pieces = static_cast<int>(p.pieces.size());
+  for (int round = 0; round < kMaxLazyRounds; ++round) {
+    ++out.solves;
+    if (lp.solve() != LinearProgram::Status::kOptimal) {
+      out.feasible = false;
+      return out;
+    }
+    const std::vector<double>& x = lp.solution();
+    // Every point must be outside every piece by its cells' faces.
+    std::vector<FaceRow> violated;
+    const int last = goal_in_last ? k + 1 : k;
+    for (int i = 1; i <= last; ++i) {
+      const VecX zi = pointAt(x, i);
+      const Cell& here = *cells[std::min(i, k)];
+      const Cell& before = *cells[i - 1];
+      for (int j = 0; j < n_pieces; ++j) {
+        for (std::uint16_t f : {here[j], before[j]}) {
+          if (faceValue(p, j, f, zi) < -kRowTolerance) {
+            const FaceRow r{i, j, f};
+            if (!hasRow(violated, r)) violated.push_back(r);
+          }
+        }
+      }
+    }
+    if (violated.empty()) {
+      out.value = lp.objective();
+      for (int i = 1; i <= k + 1; ++i) out.points.push_back(pointAt(x, i));
+      return out;
+    }
+    for (const FaceRow& r : violated) {
+      if (hasRow(out.rows, r)) {
+        // Already a row yet violated beyond tolerance: solver inaccuracy.
+        out.feasible = false;
+        return out;
+      }
+      addFaceRow(r);
+    }
+  }
+  out.feasible = false;
+  return out;
+}
+
+}  // namespace stplan::planner::internal
