@@ -1,5 +1,6 @@
 #include "json_reader.h"
 
+#include <cctype>
 #include <cmath>
 
 namespace stplan::io::internal {
@@ -18,10 +19,48 @@ const char* typeName(const json& v) {
 
 }  // namespace
 
-json vecToJson(const planner::VecX& v) {
-  json a = json::array();
+ordered_json vecToJson(const planner::VecX& v) {
+  ordered_json a = ordered_json::array();
   for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
   return a;
+}
+
+std::string dumpCompact(const ordered_json& value) {
+  const std::string text = value.dump(2);
+  std::string out;
+  out.reserve(text.size());
+  auto numeric = [](char c) {
+    return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+  };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == '[') {
+      // Is everything up to the matching ']' numbers, commas and blanks?
+      std::size_t j = i + 1;
+      bool plain = false;
+      while (j < text.size() && (numeric(text[j]) || text[j] == ',' || std::isspace(static_cast<unsigned char>(text[j])))) {
+        plain = plain || numeric(text[j]);
+        ++j;
+      }
+      if (plain && j < text.size() && text[j] == ']') {
+        out += '[';
+        bool space = false;
+        for (std::size_t k = i + 1; k < j; ++k) {
+          const char c = text[k];
+          if (std::isspace(static_cast<unsigned char>(c))) continue;
+          if (space) out += ' ';
+          space = false;
+          out += c;
+          if (c == ',') space = true;
+        }
+        out += ']';
+        i = j + 1;
+        continue;
+      }
+    }
+    out += text[i++];
+  }
+  return out + "\n";
 }
 
 json parseJson(const std::string& text, const std::string& what) {

@@ -15,8 +15,14 @@ namespace stplan::io::internal {
 
 using nlohmann::json;
 
+using ordered_json = nlohmann::ordered_json;
+
 /// A vector as a JSON array of numbers.
-json vecToJson(const planner::VecX& v);
+ordered_json vecToJson(const planner::VecX& v);
+
+/// Pretty JSON (two-space indent) with arrays of plain numbers kept on one
+/// line, so that trajectory rows and points read as rows.
+std::string dumpCompact(const ordered_json& value);
 
 /// Parses text as JSON; InputError with line and column when it is not.
 json parseJson(const std::string& text, const std::string& what);

@@ -7,6 +7,7 @@
 namespace stplan::io {
 
 using internal::json;
+using internal::ordered_json;
 using internal::vecToJson;
 using internal::Node;
 using namespace stplan::planner;
@@ -24,8 +25,8 @@ const char* objectiveName(ObjectiveType t) {
   return "min_time";
 }
 
-json objectiveToJson(const Objective& objective) {
-  json o = {{"type", objectiveName(objective.type)}};
+ordered_json objectiveToJson(const Objective& objective) {
+  ordered_json o = {{"type", objectiveName(objective.type)}};
   if (objective.final_time) o["final_time"] = *objective.final_time;
   return o;
 }
@@ -33,7 +34,7 @@ json objectiveToJson(const Objective& objective) {
 }  // namespace
 
 std::string scenarioToJson(const Scenario& sc) {
-  json j;
+  ordered_json j;
   j["format"] = "stplan-scenario/1";
   if (!sc.name.empty()) j["name"] = sc.name;
   if (!sc.description.empty()) j["description"] = sc.description;
@@ -48,22 +49,22 @@ std::string scenarioToJson(const Scenario& sc) {
                 {"safety_margin", r.safety_margin},
                 {"start_time", r.start_time}};
   j["objective"] = objectiveToJson(sc.objective);
-  json obstacles = json::array();
+  ordered_json obstacles = ordered_json::array();
   for (const Obstacle& o : sc.obstacles) {
-    json shape;
+    ordered_json shape;
     if (o.kind == ShapeKind::kBox) {
       const VecX lo = o.body.lower(), hi = o.body.upper();
       shape = {{"type", "box"}, {"center", vecToJson((lo + hi) / 2)}, {"half_extents", vecToJson((hi - lo) / 2)}};
     } else {
-      json vs = json::array();
+      ordered_json vs = ordered_json::array();
       for (const VecX& v : o.body.vertices()) vs.push_back(vecToJson(v));
       shape = {{"type", o.kind == ShapeKind::kPolygon ? "polygon" : "polytope"}, {"vertices", vs}};
     }
-    json ob = {{"id", o.id}, {"shape", shape}};
+    ordered_json ob = {{"id", o.id}, {"shape", shape}};
     if (!o.motion.empty()) {
-      json motion = json::array();
+      ordered_json motion = ordered_json::array();
       for (const MotionPiece& p : o.motion) {
-        json piece = {{"velocity", vecToJson(p.velocity)}};
+        ordered_json piece = {{"velocity", vecToJson(p.velocity)}};
         if (std::isfinite(p.duration)) piece["duration"] = p.duration;
         motion.push_back(piece);
       }
@@ -72,11 +73,11 @@ std::string scenarioToJson(const Scenario& sc) {
     obstacles.push_back(ob);
   }
   j["obstacles"] = obstacles;
-  return j.dump(2) + "\n";
+  return internal::dumpCompact(j);
 }
 
 std::string planToJson(const Plan& plan) {
-  json j;
+  ordered_json j;
   j["format"] = kPlanFormat;
   j["scenario"] = plan.scenario;
   j["status"] = toString(plan.status);
@@ -87,17 +88,17 @@ std::string planToJson(const Plan& plan) {
   } else {
     j["reason"] = plan.reason;
   }
-  json rows = json::array();
+  ordered_json rows = ordered_json::array();
   for (const Waypoint& w : plan.trajectory) {
-    json row = json::array({w.t});
+    ordered_json row = ordered_json::array({w.t});
     for (int i = 0; i < w.x.size(); ++i) row.push_back(w.x[i]);
     rows.push_back(row);
   }
   j["trajectory"] = rows;
-  json stats = json::object();
+  ordered_json stats = ordered_json::object();
   for (const auto& [key, value] : plan.stats) stats[key] = value;
   j["stats"] = stats;
-  return j.dump(2) + "\n";
+  return internal::dumpCompact(j);
 }
 
 Plan parsePlan(const std::string& text, int dim) {

@@ -7,17 +7,18 @@
 namespace stplan::io {
 
 using internal::json;
+using internal::ordered_json;
 using internal::vecToJson;
 using namespace stplan::planner;
 
 std::string checkReportToJson(const Scenario& scenario, const CheckReport& r) {
-  json j;
+  ordered_json j;
   j["format"] = "stplan-validation/1";
   j["scenario"] = scenario.name;
   j["method"] = "exact";
   j["valid"] = r.valid;
   j["collision_free"] = r.collision_free;
-  json contacts = json::array();
+  ordered_json contacts = ordered_json::array();
   for (const Contact& c : r.contacts) {
     contacts.push_back({{"t", c.t}, {"obstacle", c.id}, {"position", vecToJson(c.position)},
                         {"depth", c.depth}});
@@ -40,7 +41,7 @@ std::string checkReportToJson(const Scenario& scenario, const CheckReport& r) {
   j["problems"] = r.problems;
   j["dt"] = 0.0;  // continuous time: no steps
   j["steps"] = r.intervals;
-  return j.dump(2) + "\n";
+  return internal::dumpCompact(j);
 }
 
 }  // namespace stplan::io
