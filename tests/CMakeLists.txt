@@ -28,3 +28,8 @@ stplan_test(test_cli
   SOURCES cli/cli_test.cpp
   LIBS stplan_planner stplan_io)
 add_dependencies(test_cli stplan)
+
+# sim/: the Box2D replay (issue 4).
+stplan_test(test_sim
+  SOURCES sim/replay_contact_test.cpp
+  LIBS stplan_sim stplan_planner stplan_io)
