@@ -1,0 +1,49 @@
+// H.264 video by streaming raw RGBA frames to the ffmpeg program through a
+// pipe (ffmpeg runs as a separate process and is never linked).
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "stplan/render/image.h"
+
+namespace stplan::render {
+
+/// The full path of `program` found on $PATH, or "" when it is not there.
+std::string findProgram(const std::string& program);
+
+struct VideoOptions {
+  int fps = 30;                     ///< frames per second, 1..240
+  int crf = 20;                     ///< x264 quality (lower is better, 0..51)
+  std::string preset = "veryfast";  ///< x264 speed/size trade-off
+};
+
+/// Writes an .mp4 (H.264, yuv420p) atomically: ffmpeg writes a temporary
+/// file beside `path`, which finish() renames into place. Destroying an
+/// unfinished writer stops ffmpeg and removes the temporary file.
+class VideoWriter {
+ public:
+  /// io::InputError when ffmpeg is not on $PATH, when width or height is
+  /// odd or not positive (yuv420p needs even sizes), or when fps is out of
+  /// range; std::runtime_error when ffmpeg cannot be started.
+  VideoWriter(const std::string& path, int width, int height, const VideoOptions& options = {});
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  /// Appends one frame of exactly width x height px.
+  void add(const Image& frame);
+  /// Waits for ffmpeg, checks its exit status and moves the file into place.
+  void finish();
+  int frames() const { return frames_; }
+
+ private:
+  void discard() noexcept;
+
+  std::string path_, tmp_path_;
+  int width_, height_;
+  FILE* pipe_ = nullptr;
+  int frames_ = 0;
+};
+
+}  // namespace stplan::render
