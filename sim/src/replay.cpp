@@ -40,6 +40,10 @@ ClearanceBand clearanceBand(double robot_radius, double extent) {
 
 namespace {
 
+// An obstacle is culled only when it is out of reach for this many steps
+// (taking it out and back costs about as much as a few steps in the world).
+constexpr double kCullSteps = 10.0;
+
 std::string num(double v) {
   std::ostringstream s;
   s.precision(10);
@@ -77,6 +81,7 @@ struct ObstacleState {
   double next_check = 0.0;     // s: no need to measure before this
   double speed_bound = 0.0;    // m/s: robot's top speed + this obstacle's
   bool touching_prev = false;
+  bool in_world = true;        // not culled from the Box2D world
 
   void advanceTo(double t_prev) {
     while (span + 1 < spans.size() && spans[span].t1 <= t_prev) ++span;
@@ -188,12 +193,17 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
     for (std::size_t j = 0; j < obs.size(); ++j) {
       ObstacleState& o = obs[j];
       o.advanceTo(t_prev);
-      const bool moved = first || o.moving();
       o.offset = o.offsetAt(t);
-      if (moved) {
+      const bool back = !o.in_world && t >= o.next_check;
+      if (first || back || (o.in_world && o.moving())) {
         const VecX p = shapes[j].origin + o.offset;
         world.placeObstacle(static_cast<int>(j), p[0], p[1]);
       }
+      if (back) {
+        world.setInWorld(static_cast<int>(j), true);
+        o.in_world = true;
+      }
+      r.obstacle_steps += o.in_world ? 1 : 0;
     }
     for (const internal::SensorEvent& e : world.step()) {
       record(t, e.obstacle, robot_pos, e.begin, ContactSource::kSensor);
@@ -243,11 +253,16 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
         }
       }
       // Until next_check the distance cannot fall below `floor`, so neither
-      // the minimum clearance nor a contact can come from this obstacle.
-      const double floor = std::max(touch_distance, r.min_clearance + radius);
+      // the minimum clearance nor a contact (the sensor's float rounding
+      // included) can come from this obstacle.
+      const double floor = std::max(touch_distance + r.band.slack, r.min_clearance + radius);
       o.next_check = d <= floor ? t : o.speed_bound > 0.0 ? t + (d - floor) / o.speed_bound : planner::kForever;
       o.distance_prev = d;
       o.touching_prev = touching;
+      if (opt.cull && !touching && o.next_check > t + kCullSteps * opt.dt) {
+        world.setInWorld(static_cast<int>(j), false);
+        o.in_world = false;
+      }
     }
 
     if (on_step) {
@@ -255,7 +270,9 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
       view.robot = robot_pos;
       view.offsets.resize(obs.size());
       view.box2d_offsets.resize(obs.size());
+      view.in_world.resize(obs.size());
       for (std::size_t j = 0; j < obs.size(); ++j) {
+        view.in_world[j] = obs[j].in_world;
         view.offsets[j] = obs[j].offset;
         VecX held(2);
         world.obstaclePosition(static_cast<int>(j), held[0], held[1]);

@@ -73,6 +73,11 @@ void ReplayWorld::placeRobot(double wx, double wy) {
   robot_->SetTransform(b2Vec2(static_cast<float>(wx - fx_), static_cast<float>(wy - fy_)), 0.0f);
 }
 
+void ReplayWorld::setInWorld(int j, bool in_world) {
+  if (obstacles_[j]->IsEnabled() == in_world) return;
+  obstacles_[j]->SetEnabled(in_world);
+}
+
 const std::vector<SensorEvent>& ReplayWorld::step() {
   events_.clear();
   world_->Step(0.0f, 0, 0);

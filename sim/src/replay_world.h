@@ -40,6 +40,9 @@ class ReplayWorld {
   /// plus its offset), m.
   void placeObstacle(int j, double wx, double wy);
   void placeRobot(double wx, double wy);
+  /// Takes obstacle j out of the world (its proxies and contacts go) or
+  /// puts it back. Only for a body that is not touching the sensor.
+  void setInWorld(int j, bool in_world);
   /// Box2D's contact update at the poses placed; returns the touching
   /// changes (an obstacle touches while any of its fixtures does).
   const std::vector<SensorEvent>& step();

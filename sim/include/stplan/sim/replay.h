@@ -35,6 +35,11 @@ struct ReplayOptions {
   /// they begin and end between two steps. Off only to measure what the
   /// sensor alone would miss.
   bool sweep = true;
+  /// Take an obstacle out of the Box2D world (b2Body::SetEnabled) while the
+  /// distance bound proves it cannot touch the sensor, and put it back, at
+  /// its exact pose, before it could. The contact events are the same as
+  /// with every obstacle in the world at every step; off for tests of that.
+  bool cull = true;
 };
 
 enum class ContactSource {
@@ -93,6 +98,7 @@ struct ReplayReport {
   double t_end = 0.0;
   double sensor_radius = 0.0;    ///< m
   ClearanceBand band;
+  long obstacle_steps = 0;       ///< obstacle poses Box2D held over all steps (culled ones excluded)
   long distance_queries = 0;     ///< b2Distance calls
   long sweeps = 0;               ///< step intervals given the swept test
   long sweep_contacts = 0;       ///< contacts only the swept test saw
@@ -104,6 +110,7 @@ struct StepView {
   planner::VecX robot;                   ///< robot position, m
   std::vector<planner::VecX> offsets;    ///< obstacle translations set this step (double), m
   std::vector<planner::VecX> box2d_offsets;  ///< the same read back from the Box2D bodies, m
+  std::vector<bool> in_world;  ///< false: culled this step (its box2d_offset is stale)
 };
 
 /// Replays `trajectory` of the 2D `scenario`. Throws std::invalid_argument
