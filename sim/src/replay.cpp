@@ -26,9 +26,9 @@ const char* toString(ContactSource source) { return source == ContactSource::kSw
 ClearanceBand clearanceBand(double robot_radius, double extent) {
   static_assert(kPolygonSkin - b2_polygonRadius < 1e-9 && b2_polygonRadius - kPolygonSkin < 1e-9,
                 "kPolygonSkin must be Box2D's b2_polygonRadius");
-  const double sensor = robot_radius > 0.0 ? robot_radius : kPointRobotSensorRadius;
   ClearanceBand band;
-  band.threshold = kPolygonSkin + sensor - robot_radius;
+  // The sensor circle is the robot's disc, or a small circle for a point.
+  band.threshold = robot_radius > 0.0 ? kPolygonSkin : kPolygonSkin + kPointRobotSensorRadius;
   // b2TestOverlap counts distances below 10 FLT_EPSILON as touching, and
   // float poses are off by half an ulp of the coordinates; the factor 16
   // covers both bodies, the vertices and GJK's arithmetic.
