@@ -65,6 +65,19 @@ struct Renderer::Impl {
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
+PlotMapping Renderer::plotMapping(const planner::Scenario& scenario, Size size, const FrameStyle& style) {
+  if (scenario.dim() != 2) throw std::invalid_argument("plotMapping: only 2D scenarios are plotted");
+  const PixelRect box{0, 0, static_cast<float>(size.width), static_cast<float>(size.height)};
+  const internal::PlotFrame f = internal::plotFrame(impl_->painter, box, scenario, style);
+  PlotMapping m;
+  m.left_px = f.rect().x0;
+  m.bottom_px = f.rect().y1;
+  m.px_per_m = f.pixelsPerMetre();
+  m.min_x_m = scenario.workspace.min[0];
+  m.min_y_m = scenario.workspace.min[1];
+  return m;
+}
+
 int Renderer::textHeight(const std::string& text, int size_px, int width_px) {
   internal::Painter& p = impl_->painter;
   const internal::FontMetrics m = p.metrics(size_px);

@@ -182,14 +182,21 @@ void drawMarker(Painter& p, const RobotTrack& r, Vec2 c, float radius, float sca
   }
 }
 
+PlotFrame plotFrame(Painter& p, const PixelRect& box, const Scenario& s, const FrameStyle& style) {
+  const PlotSizes z(uiScale(box, style));
+  const VecX& lo = s.workspace.min;
+  const VecX& hi = s.workspace.max;
+  const PixelRect area = plotArea(p, box, z, lo[1], hi[1], style.show_title, !style.caption.empty());
+  return PlotFrame(area, lo[0], lo[1], hi[0], hi[1]);
+}
+
 void drawScene2D(Painter& p, const PixelRect& box, const Scenario& s, const std::vector<RobotTrack>& robots,
                  double t, const FrameStyle& style) {
   const PlotSizes z(uiScale(box, style));
   const VecX& lo = s.workspace.min;
   const VecX& hi = s.workspace.max;
   const bool title = style.show_title;
-  const PixelRect area = plotArea(p, box, z, lo[1], hi[1], title, !style.caption.empty());
-  const PlotFrame f(area, lo[0], lo[1], hi[0], hi[1]);
+  const PlotFrame f = plotFrame(p, box, s, style);
   // No fill behind the plot: it shows the page background, and a large
   // blended quad is the most expensive thing llvmpipe draws with MSAA.
   drawAxes(p, f, z, lo[0], lo[1], hi[0], hi[1]);

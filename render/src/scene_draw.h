@@ -4,12 +4,17 @@
 #include <vector>
 
 #include "painter.h"
+#include "plot.h"
 #include "stplan/render/renderer.h"
 
 namespace stplan::render::internal {
 
 /// The scale of plot furniture for a panel of this size (1 at 800 px).
 float uiScale(const PixelRect& box, const FrameStyle& style);
+
+/// The plot frame drawScene2D uses for this box.
+PlotFrame plotFrame(Painter& painter, const PixelRect& box, const planner::Scenario& scenario,
+                    const FrameStyle& style);
 
 /// 2D scenarios: the plot of the workspace at time t (or the paths, in
 /// paths mode). Leaves the painter unclipped.

@@ -97,6 +97,16 @@ Rgba obstacleColor(std::size_t index);
 /// "t = 2.0 s": one decimal unless t needs more (up to `max_decimals`).
 std::string timeLabel(double t_s, int max_decimals = 3);
 
+/// Where the workspace of a 2D frame lands: pixel = corner + metres * scale,
+/// with y upwards in metres and downwards in pixels.
+struct PlotMapping {
+  double left_px = 0, bottom_px = 0;  ///< pixel position of the workspace's min corner
+  double px_per_m = 1;
+  double min_x_m = 0, min_y_m = 0;
+  double xPixel(double x_m) const { return left_px + (x_m - min_x_m) * px_per_m; }
+  double yPixel(double y_m) const { return bottom_px - (y_m - min_y_m) * px_per_m; }
+};
+
 struct RendererOptions {
   int samples = 4;  ///< MSAA samples per pixel (1: none); clamped to what the driver grants
   std::string font_path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -119,6 +129,10 @@ class Renderer {
                Size size = {}, const FrameStyle& style = {});
   /// A page of several panels and text blocks, in one OpenGL frame.
   Image render(const Page& page);
+
+  /// The mapping render() uses for this 2D scenario, size and style
+  /// (std::invalid_argument for a 3D scenario).
+  PlotMapping plotMapping(const planner::Scenario& scenario, Size size, const FrameStyle& style = {});
 
   /// Height in px that a TextItem with this text, size and box width needs.
   int textHeight(const std::string& text, int size_px, int width_px);
