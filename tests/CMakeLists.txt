@@ -32,4 +32,5 @@ add_dependencies(test_cli stplan)
 # sim/: the Box2D replay (issue 4).
 stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
+          sim/agreement_test.cpp
   LIBS stplan_sim stplan_planner stplan_io)
