@@ -3,3 +3,7 @@
 # The Box2D replay: 14 s among 50 moving obstacles at 1 ms steps (issue 4).
 add_executable(replay_bench replay_bench.cpp)
 target_link_libraries(replay_bench PRIVATE stplan_sim stplan_planner)
+
+# Rendering: an 800 x 800 frame of 50 obstacles through OSMesa (issue 5).
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE stplan_render stplan_planner)

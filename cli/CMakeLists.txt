@@ -3,6 +3,12 @@ add_executable(stplan
   main.cpp
   cmd_check.cpp
   cmd_plan.cpp
+  cmd_render.cpp
+  cmd_figure4.cpp
 )
 target_link_libraries(stplan PRIVATE stplan_planner stplan_io CLI11::CLI11)
 target_compile_definitions(stplan PRIVATE STPLAN_VERSION="${PROJECT_VERSION}")
+# render and figure4 (issue 5): OSMesa pictures; figure4 also replays in Box2D.
+target_link_libraries(stplan PRIVATE stplan_render stplan_sim)
+set_source_files_properties(cmd_figure4.cpp PROPERTIES
+  COMPILE_DEFINITIONS STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

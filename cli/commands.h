@@ -19,5 +19,7 @@ using Action = std::function<int()>;
 
 Action addCheckCommand(CLI::App& app);
 Action addPlanCommand(CLI::App& app);
+Action addRenderCommand(CLI::App& app);
+Action addFigure4Command(CLI::App& app);
 
 }  // namespace stplan::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   };
   add(addCheckCommand);
   add(addPlanCommand);
+  add(addRenderCommand);
+  add(addFigure4Command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

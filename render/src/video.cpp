@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include "stplan/io/io.h"
+#include "stplan/render/png.h"
 
 namespace stplan::render {
 namespace {
@@ -126,6 +128,28 @@ void VideoWriter::finish() {
     throw io::InputError(path_ + ": cannot rename the temporary file into place");
   }
   tmp_path_.clear();
+}
+
+int writeMotion(const std::vector<double>& times, const FrameSource& source, const std::string& video_path,
+                const std::string& frames_dir, const VideoOptions& options) {
+  std::unique_ptr<VideoWriter> video;
+  int n = 0;
+  for (double t : times) {
+    const Image frame = source(t);
+    if (!video_path.empty()) {
+      // Opened at the first frame, whose size the video takes.
+      if (!video) video = std::make_unique<VideoWriter>(video_path, frame.width, frame.height, options);
+      video->add(frame);
+    }
+    if (!frames_dir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", n);
+      writePng((std::filesystem::path(frames_dir) / name).string(), frame);
+    }
+    ++n;
+  }
+  if (video) video->finish();
+  return n;
 }
 
 }  // namespace stplan::render

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "stplan/render/image.h"
 
@@ -45,5 +47,14 @@ class VideoWriter {
   FILE* pipe_ = nullptr;
   int frames_ = 0;
 };
+
+/// Produces the frame at time t (s).
+using FrameSource = std::function<Image(double t_s)>;
+
+/// Renders a frame per time and streams them to `video_path` (when not
+/// empty) and writes them as frame_00000.png, frame_00001.png, ... into
+/// `frames_dir` (when not empty). Returns the number of frames.
+int writeMotion(const std::vector<double>& times, const FrameSource& source, const std::string& video_path,
+                const std::string& frames_dir, const VideoOptions& options = {});
 
 }  // namespace stplan::render
