@@ -1,4 +1,7 @@
-# Benchmarks (Google Benchmark / bench programs printing figures).
+# Benchmarks: programs that print figures (run them from the build folder).
+add_executable(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE stplan_planner stplan_io)
+target_compile_definitions(planner_bench PRIVATE STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The Box2D replay: 14 s among 50 moving obstacles at 1 ms steps (issue 4).
 add_executable(replay_bench replay_bench.cpp)

@@ -12,6 +12,7 @@ add_library(stplan_planner
   src/sequence_lp.cpp
   src/cell_search.cpp
   src/planner.cpp
+  src/field_generator.cpp
 )
 add_library(stplan::planner ALIAS stplan_planner)
 set_target_properties(stplan_planner PROPERTIES EXPORT_NAME planner POSITION_INDEPENDENT_CODE ON)

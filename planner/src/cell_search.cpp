@@ -5,7 +5,6 @@
 #include <queue>
 #include <string_view>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace stplan::planner::internal {
 
@@ -21,16 +20,26 @@ struct Node {
   bool fully_expanded = false;
 };
 
+// Phase 1 looks for a first plan quickly with weighted keys g + w h; phase 2
+// improves on it with plain A* keys (g + h, the LP lower bound) until the
+// lower bound meets the plan's cost or its budget is spent.
+constexpr double kGreedyWeight = 3.0;
+constexpr long kImproveExpansionsMin = 100;
+constexpr double kImproveExpansionsFactor = 4.0;
+constexpr double kCostEpsilon = 1e-9;
+
 struct Entry {
-  double key;
-  int depth;
+  double prio;      // the order key of the current phase
+  double key;       // the LP lower bound (A* f)
+  double g;         // cost so far (time or length up to the last waypoint)
   long order;
   int node;
   bool goal;
-  // Smallest key first; deeper first among equals; then first made.
+  // Smallest prio first; goals first among equals, then the most advanced, then first made.
   bool operator<(const Entry& o) const {
-    if (key != o.key) return key > o.key;
-    if (depth != o.depth) return depth < o.depth;
+    if (prio != o.prio) return prio > o.prio;
+    if (goal != o.goal) return !goal;
+    if (g != o.g) return g < o.g;
     return order > o.order;
   }
 };
@@ -66,32 +75,42 @@ class Search {
     result_.root_bound = root.key;
     push(std::move(root));
 
+    long improve_budget = 0;
     while (true) {
       if (open_.empty()) {
+        if (have_plan_) return found();  // nothing left below the plan: optimal over the graph
         // Every useful move is explored: widen to the full neighbourhood of
         // the expanded cells, best first, before declaring infeasibility.
-        if (const char* why = limitReached()) {
-          result_.status = SearchStatus::kLimit;
-          result_.reason = why;
-          return result_;
-        }
+        if (const char* why = limitReached()) return stopped(why);
         if (!widen()) break;
         continue;
       }
       const Entry e = open_.top();
       open_.pop();
-      if (e.goal) {
-        if (finish(e.node, e.key)) return result_;
+      if (have_plan_ && e.key >= result_.value - kCostEpsilon) {
+        if (!improving_ || e.prio == e.key) return found();  // plain keys: the rest cannot be better
         continue;
       }
-      const std::string key = cellKey(nodes_[e.node].cell);
-      if (closed_.count(key)) continue;
-      closed_.insert(key);
-      if (const char* why = limitReached()) {
-        result_.status = SearchStatus::kLimit;
-        result_.reason = why;
-        return result_;
+      if (e.goal) {
+        if (tryPlan(e.node, e.key) && !improving_) {
+          // First plan: switch to plain A* keys to improve on it.
+          improving_ = true;
+          result_.first_plan_expansions = result_.nodes_expanded;
+          result_.first_plan_value = result_.value;
+          improve_budget = result_.nodes_expanded +
+                           std::max(kImproveExpansionsMin,
+                                    static_cast<long>(kImproveExpansionsFactor * result_.nodes_expanded));
+          rekey();
+        }
+        continue;
       }
+      const Node& node = nodes_[e.node];
+      const std::string key = cellKey(node.cell);
+      const auto done = closed_.find(key);
+      if (done != closed_.end() && done->second <= node.key + kCostEpsilon) continue;
+      if (const char* why = limitReached()) return have_plan_ ? found() : stopped(why);
+      if (improving_ && result_.nodes_expanded >= improve_budget) return found();
+      closed_[key] = node.key;
       ++result_.nodes_expanded;
       expanded_.push_back(e.node);
       expand(e.node, /*all=*/false);
@@ -102,6 +121,45 @@ class Search {
   }
 
  private:
+  SearchResult found() {
+    result_.status = SearchStatus::kFound;
+    return result_;
+  }
+
+  SearchResult stopped(const char* why) {
+    result_.status = SearchStatus::kLimit;
+    result_.reason = why;
+    return result_;
+  }
+
+  double priority(double key, double g) const {
+    return improving_ ? key : g + kGreedyWeight * (key - g);
+  }
+
+  void rekey() {
+    std::vector<Entry> all;
+    while (!open_.empty()) {
+      all.push_back(open_.top());
+      open_.pop();
+    }
+    for (Entry& e : all) {
+      e.prio = priority(e.key, e.g);
+      if (e.key < result_.value - kCostEpsilon) open_.push(e);
+    }
+  }
+
+  // Cost so far at the node's last waypoint: its time, or the path length
+  // up to it (the key minus the straight rest to the goal).
+  double costSoFar(const Node& node) const {
+    if (p_.objective == ObjectiveType::kMinTime) {
+      return node.depth == 0 ? p_.start[p_.dim] : node.points[node.depth - 1][p_.dim];
+    }
+    const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
+    double rest = 0.0;
+    for (const VecX& dir : p_.length_dirs) rest = std::max(rest, dir.dot(p_.goal - zk.head(p_.dim)));
+    return std::max(0.0, node.key - rest);
+  }
+
   const char* limitReached() const {
     if (limits_.node_limit > 0 && result_.nodes_expanded >= limits_.node_limit) return "node limit reached";
     if (std::chrono::steady_clock::now() > limits_.deadline) return "time limit reached";
@@ -128,7 +186,35 @@ class Search {
     node.key = lp.value;
     node.points = lp.points;
     node.rows = lp.rows;
+    normalize(node);
     return true;
+  }
+
+  // Re-chooses, for free, the face of every piece that the relaxed last
+  // segment z_k -> (goal, T) would cross although a single face of that
+  // piece holds at both ends: the segment then stays outside the piece by
+  // that face. Only pieces truly in the way are left for the search to go
+  // around; the cell still holds z_k, so the sequence stays valid. (An
+  // improvement on the paper, whose cells keep the located faces.)
+  void normalize(Node& node) const {
+    const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
+    const VecX& g = node.points.back();
+    for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
+      if (faceValue(p_, j, node.cell[j], g) >= -kRowTolerance) continue;
+      const auto& faces = p_.pieces[j].faces;
+      int best = -1;
+      double best_value = 0.0;
+      for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+        const double v = std::min(faces[f].eval(zk), faces[f].eval(g));
+        if (v >= 0.0 && (best < 0 || v > best_value)) {
+          best = f;
+          best_value = v;
+        }
+      }
+      if (best < 0) continue;
+      node.cell[j] = static_cast<std::uint16_t>(best);
+      if (node.depth > 0) node.rows.push_back({node.depth, j, static_cast<std::uint16_t>(best)});
+    }
   }
 
   // The node is not stored yet, so its sequence is its parent's plus itself.
@@ -142,14 +228,14 @@ class Search {
   void push(Node node) {
     const int id = static_cast<int>(nodes_.size());
     const double key = node.key;
-    const int depth = node.depth;
+    const double g = costSoFar(node);
     const bool at_goal = relaxedGoalInCell(node);
     best_key_[cellKey(node.cell)] = key;
     nodes_.push_back(std::move(node));
-    open_.push({key, depth, order_++, id, false});
+    open_.push({priority(key, g), key, g, order_++, id, false});
     if (at_goal) {
       // The relaxed last segment already stays in the cell: a complete plan.
-      open_.push({key, depth, order_++, id, true});
+      open_.push({key, key, key, order_++, id, true});
     } else if (goalRayMeetsCell(nodes_[id])) {
       // The goal is in this cell at some later time (waiting): price it.
       Node& n = nodes_[id];
@@ -162,7 +248,7 @@ class Search {
       result_.lps_solved += lp.solves;
       if (lp.feasible) {
         goal_points_[id] = lp.points;
-        open_.push({lp.value, depth, order_++, id, true});
+        open_.push({lp.value, lp.value, lp.value, order_++, id, true});
       }
     }
   }
@@ -196,29 +282,74 @@ class Search {
     return lo <= hi;
   }
 
-  bool finish(int id, double value) {
+  // A complete candidate: keep it when the judge accepts it and it beats the
+  // plan found so far.
+  bool tryPlan(int id, double value) {
+    if (have_plan_ && value >= result_.value - kCostEpsilon) return false;
     const Node& n = nodes_[id];
     std::vector<VecX> points{p_.start};
     const auto it = goal_points_.find(id);
     const std::vector<VecX>& tail = it != goal_points_.end() ? it->second : n.points;
     points.insert(points.end(), tail.begin(), tail.end());
     if (!accept_(points)) return false;
-    result_.status = SearchStatus::kFound;
+    have_plan_ = true;
     result_.points = std::move(points);
     result_.value = value;
     result_.cells_in_sequence = n.depth + 1;
     return true;
   }
 
-  // Children: change the face of one piece. With all == false only pieces
-  // whose current face the relaxed goal point violates (the ones in the way).
+  // Where the segment a -> b first enters the open interior of piece j
+  // (Cyrus-Beck clipping); kInfinity when it stays out.
+  double entry(int j, const VecX& a, const VecX& b) const {
+    double lo = 0.0, hi = 1.0;
+    for (const SpaceTimeFace& f : p_.pieces[j].faces) {
+      const double ea = f.eval(a), eb = f.eval(b);  // inside: ea + s (eb - ea) < 0
+      const double slope = eb - ea;
+      if (slope == 0.0) {
+        if (ea >= 0.0) return kForever;
+      } else if (slope > 0.0) {
+        hi = std::min(hi, -ea / slope);
+      } else {
+        lo = std::max(lo, -ea / slope);
+      }
+      if (lo >= hi) return kForever;
+    }
+    return lo;
+  }
+
+  // The pieces whose face a move changes. Going round one obstacle at a
+  // time: the first piece the relaxed last segment runs into; or, when it
+  // runs into none, every piece that no single face keeps off the segment.
+  // Widening (all) returns the pieces the first pass left out.
+  std::vector<int> movers(const Node& node, bool all) const {
+    const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
+    const VecX& g = node.points.back();
+    std::vector<int> blocking;
+    int first = -1;
+    double first_s = kForever;
+    for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
+      if (faceValue(p_, j, node.cell[j], g) >= -kRowTolerance) continue;
+      blocking.push_back(j);
+      const double s = entry(j, zk, g);
+      if (s < first_s) {
+        first_s = s;
+        first = j;
+      }
+    }
+    std::vector<int> chosen = first >= 0 ? std::vector<int>{first} : blocking;
+    if (!all) return chosen;
+    std::vector<int> rest;
+    for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
+      if (std::find(chosen.begin(), chosen.end(), j) == chosen.end()) rest.push_back(j);
+    }
+    return rest;
+  }
+
+  // Children: change the face of one piece (see movers()).
   void expand(int id, bool all) {
-    const int n = static_cast<int>(p_.pieces.size());
-    for (int j = 0; j < n; ++j) {
-      const Node& parent = nodes_[id];
-      const std::uint16_t current = parent.cell[j];
-      const bool blocking = faceValue(p_, j, current, parent.points.back()) < -kRowTolerance;
-      if (blocking == all) continue;  // widening visits only what was skipped
+    for (int j : movers(nodes_[id], all)) {
+      const std::uint16_t current = nodes_[id].cell[j];
       const int faces = static_cast<int>(p_.pieces[j].faces.size());
       for (int f = 0; f < faces; ++f) {
         if (f == current) continue;
@@ -226,15 +357,15 @@ class Search {
         child.parent = id;
         child.cell = nodes_[id].cell;
         child.cell[j] = static_cast<std::uint16_t>(f);
-        const std::string key = cellKey(child.cell);
-        if (closed_.count(key)) continue;
         child.depth = nodes_[id].depth + 1;
         child.rows = nodes_[id].rows;
         child.rows.push_back({child.depth, j, current});
         child.rows.push_back({child.depth, j, static_cast<std::uint16_t>(f)});
         if (!evaluate(child)) continue;
+        const std::string key = cellKey(child.cell);  // after evaluate(): it may re-choose faces
         const auto seen = best_key_.find(key);
-        if (seen != best_key_.end() && seen->second <= child.key) continue;
+        if (seen != best_key_.end() && seen->second <= child.key + kCostEpsilon) continue;
+        if (have_plan_ && child.key >= result_.value - kCostEpsilon) continue;
         push(std::move(child));
       }
     }
@@ -259,11 +390,13 @@ class Search {
   const std::function<bool(const std::vector<VecX>&)>& accept_;
   std::vector<Node> nodes_;
   std::priority_queue<Entry> open_;
-  std::unordered_set<std::string> closed_;
+  std::unordered_map<std::string, double> closed_;  // cell -> key when expanded
   std::unordered_map<std::string, double> best_key_;
   std::unordered_map<int, std::vector<VecX>> goal_points_;
   std::vector<int> expanded_;
   long order_ = 0;
+  bool have_plan_ = false;
+  bool improving_ = false;
   SearchResult result_;
 };
 

@@ -28,6 +28,8 @@ struct SearchResult {
   double value = 0.0;           ///< the LP objective of the plan
   double root_bound = 0.0;      ///< the start cell's key: a lower bound on the objective
   long nodes_expanded = 0;
+  long first_plan_expansions = 0;  ///< expansions until the first plan
+  double first_plan_value = 0.0;   ///< its objective, before improving
   long lps_solved = 0;
   int cells_in_sequence = 0;
 };

@@ -95,6 +95,8 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
       out.status = PlanStatus::kSolved;
       out.trajectory = std::move(accepted);
       out.stats["cells_in_sequence"] = r.cells_in_sequence;
+      out.stats["first_plan_expansions"] = static_cast<double>(r.first_plan_expansions);
+      out.stats["first_plan_value"] = r.first_plan_value;
       if (sc.objective.type == ObjectiveType::kMinTime) {
         out.stats["lower_bound"] = r.root_bound;
         const double arrival = out.arrivalTime();

@@ -140,8 +140,9 @@ Plan parsePlan(const std::string& text, int dim) {
 }
 
 Plan readPlanFile(const std::string& path, int dim) {
+  const std::string text = readFile(path);  // its errors name the path already
   try {
-    return parsePlan(readFile(path), dim);
+    return parsePlan(text, dim);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -177,8 +177,9 @@ Scenario parseScenario(const std::string& text) {
 }
 
 Scenario readScenarioFile(const std::string& path) {
+  const std::string text = readFile(path);  // its errors name the path already
   try {
-    return parseScenario(readFile(path));
+    return parseScenario(text);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -1,0 +1,105 @@
+// Planner benchmark: prints, per scenario family, the median and p95
+// planning time, LPs solved and the share solved / infeasible / failed,
+// with one JSON line per run on request (--jsonl FILE).
+//
+//   planner_bench [--runs N] [--jsonl FILE] [--scenarios DIR]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "stplan/io/io.h"
+#include "stplan/planner/checker.h"
+#include "stplan/planner/field_generator.h"
+#include "stplan/planner/planner.h"
+
+using namespace stplan;
+
+namespace {
+
+struct Row {
+  std::string family;
+  std::vector<double> ms;
+  std::vector<double> lps;
+  int solved = 0, infeasible = 0, failed = 0, invalid = 0;
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+void run(Row& row, const planner::Scenario& sc, const planner::PlannerOptions& opt, std::ofstream* log) {
+  const planner::Plan p = planner::plan(sc, opt);
+  const double ms = p.stats.at("plan_seconds") * 1e3;
+  row.ms.push_back(ms);
+  row.lps.push_back(p.stats.count("lps_solved") ? p.stats.at("lps_solved") : 0.0);
+  if (p.status == planner::PlanStatus::kSolved) {
+    ++row.solved;
+    if (!planner::checkTrajectory(planner::applyOverrides(sc, opt), p.trajectory).valid) ++row.invalid;
+  } else if (p.status == planner::PlanStatus::kInfeasible) {
+    ++row.infeasible;
+  } else {
+    ++row.failed;
+  }
+  if (log) {
+    *log << "{\"family\": \"" << row.family << "\", \"scenario\": \"" << sc.name << "\", \"status\": \""
+         << planner::toString(p.status) << "\", \"plan_ms\": " << ms << ", \"lps\": " << row.lps.back()
+         << ", \"arrival\": " << p.arrivalTime() << "}\n";
+  }
+}
+
+void print(const Row& r) {
+  const double n = static_cast<double>(r.ms.size());
+  std::printf("%-22s %5zu %10.3f %10.3f %9.0f %8.1f%% %8.1f%% %7.1f%% %7d\n", r.family.c_str(), r.ms.size(),
+              percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.lps, 0.5), 100.0 * r.solved / n,
+              100.0 * r.infeasible / n, 100.0 * r.failed / n, r.invalid);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 50;
+  std::string jsonl, scenarios = STPLAN_SOURCE_DIR "/scenarios";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--jsonl")) jsonl = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--scenarios")) scenarios = argv[i + 1];
+  }
+  std::ofstream log;
+  if (!jsonl.empty()) log.open(jsonl);
+  std::ofstream* logp = jsonl.empty() ? nullptr : &log;
+  std::printf("%-22s %5s %10s %10s %9s %9s %9s %8s %7s\n", "family", "runs", "median_ms", "p95_ms", "lps_med",
+              "solved", "infeas", "failed", "invalid");
+
+  try {
+    const planner::Scenario fig = io::readScenarioFile(scenarios + "/figure4.json");
+    for (double v : {1.5, 1.0, 0.5}) {
+      Row row{"figure4 v=" + std::to_string(v).substr(0, 3), {}, {}};
+      planner::PlannerOptions opt;
+      opt.vmax = v;
+      for (int i = 0; i < runs; ++i) run(row, fig, opt, logp);
+      print(row);
+    }
+  } catch (const io::InputError& e) {
+    std::printf("(figure4 skipped: %s)\n", e.what());
+  }
+  for (int n : {5, 10, 20, 50}) {
+    Row row{"field " + std::to_string(n) + " x2 pieces", {}, {}};
+    for (int i = 0; i < runs; ++i) {
+      planner::FieldOptions f;
+      f.seed = 1000 + static_cast<std::uint64_t>(i);
+      f.obstacles = n;
+      f.max_pieces = 2;
+      f.workspace = 10.0;
+      run(row, planner::generateField(f), {}, logp);
+    }
+    print(row);
+  }
+  return 0;
+}
