@@ -3,11 +3,15 @@ add_executable(stplan
   main.cpp
   cmd_check.cpp
   cmd_plan.cpp
+  cmd_validate.cpp
+  cmd_run.cpp
   cmd_render.cpp
   cmd_figure4.cpp
 )
 target_link_libraries(stplan PRIVATE stplan_planner stplan_io CLI11::CLI11)
 target_compile_definitions(stplan PRIVATE STPLAN_VERSION="${PROJECT_VERSION}")
+# validate and run (issue 4): the Box2D replay.
+target_link_libraries(stplan PRIVATE stplan_sim)
 # render and figure4 (issue 5): OSMesa pictures; figure4 also replays in Box2D.
 target_link_libraries(stplan PRIVATE stplan_render stplan_sim)
 set_source_files_properties(cmd_figure4.cpp PROPERTIES

@@ -19,6 +19,8 @@ using Action = std::function<int()>;
 
 Action addCheckCommand(CLI::App& app);
 Action addPlanCommand(CLI::App& app);
+Action addValidateCommand(CLI::App& app);
+Action addRunCommand(CLI::App& app);
 Action addRenderCommand(CLI::App& app);
 Action addFigure4Command(CLI::App& app);
 

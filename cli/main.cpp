@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   };
   add(addCheckCommand);
   add(addPlanCommand);
+  add(addValidateCommand);
+  add(addRunCommand);
   add(addRenderCommand);
   add(addFigure4Command);
   try {

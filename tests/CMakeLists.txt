@@ -34,3 +34,7 @@ stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
           sim/agreement_test.cpp
   LIBS stplan_sim stplan_planner stplan_io)
+stplan_test(test_sim_cli
+  SOURCES sim/sim_cli_test.cpp
+  LIBS stplan_planner stplan_io)
+add_dependencies(test_sim_cli stplan)

@@ -8,7 +8,8 @@ namespace stplan::sim {
 
 namespace {
 
-using nlohmann::json;
+// Ordered, so that a report reads format, scenario, verdict first.
+using json = nlohmann::ordered_json;
 
 json point(const planner::VecX& v) {
   json a = json::array();

@@ -1,0 +1,99 @@
+// stplan validate SCENARIO PLAN [--dt S] [-o REPORT] [--junit FILE]: the
+// Box2D replay of a plan (exit 0 collision-free, 3 collision or invalid).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "stplan/io/io.h"
+#include "stplan/sim/junit.h"
+#include "stplan/sim/replay.h"
+#include "stplan/sim/report_json.h"
+
+namespace stplan::cli {
+
+namespace {
+
+std::string firstFailure(const sim::ReplayReport& r) {
+  if (!r.contacts.empty()) {
+    const sim::ContactEvent& c = r.contacts.front();
+    std::ostringstream s;
+    s << "contact with obstacle " << c.id << " at t = " << c.t << " s, robot at (" << c.position[0] << ", "
+      << c.position[1] << ")";
+    return s.str();
+  }
+  return r.problems.empty() ? std::string("invalid") : r.problems.front();
+}
+
+std::string allProblems(const sim::ReplayReport& r) {
+  std::string text;
+  for (const std::string& p : r.problems) text += p + "\n";
+  return text;
+}
+
+}  // namespace
+
+Action addValidateCommand(CLI::App& app) {
+  struct Args {
+    std::string scenario, plan, output, junit;
+    double dt = 1e-3;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+      "validate", "Replay a plan in a Box2D world and report every contact (exit 0 collision-free, 3 collision or invalid)");
+  sub->add_option("SCENARIO", args->scenario, "stplan-scenario/1 file (2D)")->required();
+  sub->add_option("PLAN", args->plan, "stplan-plan/1 file")->required();
+  sub->add_option("--dt", args->dt, "largest replay step, s (> 0)")->capture_default_str();
+  sub->add_option("-o,--output", args->output, "write the stplan-validation/1 report here");
+  sub->add_option("--junit", args->junit, "write a JUnit XML test report here (for CI)");
+  return [args] {
+    if (!(args->dt > 0.0) || !std::isfinite(args->dt)) throw io::InputError("--dt: must be > 0 s and finite");
+    const planner::Scenario scenario = io::readScenarioFile(args->scenario);
+    const planner::Plan plan = io::readPlanFile(args->plan, scenario.dim());
+    if (scenario.dim() != 2) {
+      throw io::InputError(args->scenario + ": workspace.min: the Box2D replay needs a 2D scenario, this one is " +
+                           std::to_string(scenario.dim()) + "D");
+    }
+    sim::JUnitCase test_case;
+    test_case.name = scenario.name.empty() ? std::filesystem::path(args->scenario).stem().string() : scenario.name;
+    test_case.classname = "stplan.validate";
+    if (plan.status != planner::PlanStatus::kSolved) {
+      std::cout << "plan status is " << planner::toString(plan.status) << ": nothing to replay\n";
+      if (!args->junit.empty()) {
+        test_case.failed = true;
+        test_case.failure_type = "no_plan";
+        test_case.failure_message = std::string("plan status is ") + planner::toString(plan.status);
+        test_case.details = plan.reason;
+        io::writeFileAtomic(args->junit, sim::junitXml("stplan validate", {test_case}));
+      }
+      return kExitInvalid;
+    }
+    sim::ReplayOptions options;
+    options.dt = args->dt;
+    const auto t0 = std::chrono::steady_clock::now();
+    const sim::ReplayReport report = sim::replayTrajectory(scenario, plan.trajectory, options);
+    test_case.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    if (!args->output.empty()) io::writeFileAtomic(args->output, sim::replayReportToJson(scenario, report));
+    if (!args->junit.empty()) {
+      test_case.failed = !report.valid;
+      if (test_case.failed) {
+        test_case.failure_type = report.collision_free ? "invalid" : "collision";
+        test_case.failure_message = firstFailure(report);
+        test_case.details = allProblems(report);
+      }
+      io::writeFileAtomic(args->junit, sim::junitXml("stplan validate", {test_case}));
+    }
+    std::cout << (report.valid ? "collision-free" : report.collision_free ? "INVALID" : "COLLISION")
+              << ": min clearance " << report.min_clearance << " m at t = " << report.min_clearance_t << " s, "
+              << report.contacts.size() << " contacts, " << report.steps << " steps to t = " << report.t_end
+              << " s (Box2D, skin " << sim::kPolygonSkin << " m)\n";
+    for (const std::string& p : report.problems) std::cout << "  " << p << "\n";
+    return report.valid ? kExitOk : kExitInvalid;
+  };
+}
+
+}  // namespace stplan::cli
