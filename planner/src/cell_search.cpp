@@ -27,6 +27,7 @@ constexpr double kGreedyWeight = 3.0;
 constexpr long kImproveExpansionsMin = 100;
 constexpr double kImproveExpansionsFactor = 4.0;
 constexpr double kCostEpsilon = 1e-9;
+constexpr double kTouchTolerance = 1e-7;  // m: a waypoint this close to a face touches it
 
 struct Entry {
   double prio;      // the order key of the current phase
@@ -319,9 +320,11 @@ class Search {
   }
 
   // The pieces whose face a move changes. Going round one obstacle at a
-  // time: the first piece the relaxed last segment runs into; or, when it
-  // runs into none, every piece that no single face keeps off the segment.
-  // Widening (all) returns the pieces the first pass left out.
+  // time: the first piece the relaxed last segment runs into (or, when it
+  // runs into none, every piece that no single face keeps off the segment),
+  // and every piece whose face the last waypoint touches (the obstacle being
+  // gone round, whose next face may be the way on). Widening (all) returns
+  // the pieces the first pass left out.
   std::vector<int> movers(const Node& node, bool all) const {
     const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
     const VecX& g = node.points.back();
@@ -338,6 +341,14 @@ class Search {
       }
     }
     std::vector<int> chosen = first >= 0 ? std::vector<int>{first} : blocking;
+    if (node.depth > 0) {
+      for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
+        if (std::abs(faceValue(p_, j, node.cell[j], zk)) <= kTouchTolerance &&
+            std::find(chosen.begin(), chosen.end(), j) == chosen.end()) {
+          chosen.push_back(j);
+        }
+      }
+    }
     if (!all) return chosen;
     std::vector<int> rest;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {

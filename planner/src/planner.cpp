@@ -13,7 +13,7 @@ namespace {
 
 // Extra inflation (m) beyond radius + safety_margin that absorbs LP rounding,
 // so that plans keep their margin in the exact checker.
-constexpr double kPlanningSlack = 2e-7;
+constexpr double kPlanningSlack = 1e-8;
 
 // Drops repeated points and points in the middle of a straight space-time run.
 Trajectory simplify(const std::vector<VecX>& points, int dim) {

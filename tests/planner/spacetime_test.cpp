@@ -34,8 +34,21 @@ TEST(SpaceTime, InflationPushesFacesOut) {
   const Scenario sc = io::parseScenario(test::scenario2d(R"([{"shape": {"type": "box", "center": [0, 0], "half_extents": [1, 1]}}])"));
   const auto st = buildSpaceTimeObstacles(sc, 0.5, 0.0);
   ASSERT_EQ(st.size(), 1u);
-  EXPECT_EQ(st[0].faces.size(), 4u);  // static for ever: no time faces
-  EXPECT_NEAR(st[0].faces[1].eval(vec({1.5, 0, 7})), 0.0, 1e-12);
+  // Static for ever: no time faces; four pushed-out edges and four corner cuts.
+  EXPECT_EQ(st[0].faces.size(), 8u);
+  EXPECT_EQ(st[0].spatial_faces, 8u);
+  auto outside = [&](double x, double y) {
+    for (const auto& f : st[0].faces) if (f.eval(vec({x, y, 3})) >= 0) return true;
+    return false;
+  };
+  EXPECT_FALSE(outside(1.49, 0));
+  EXPECT_TRUE(outside(1.5, 0));
+  // The corner cut touches the rounded corner of box + disc at 45 degrees.
+  const double r = 0.5 / std::sqrt(2.0);
+  EXPECT_FALSE(outside(1 + r - 1e-9, 1 + r - 1e-9));
+  EXPECT_TRUE(outside(1 + r + 1e-9, 1 + r + 1e-9));
+  // A point the plain pushed-out square would refuse, but the disc clears.
+  EXPECT_TRUE(outside(1.45, 1.45));
 }
 
 TEST(SpaceTime, CoverIntervalsOfAPassingBox) {

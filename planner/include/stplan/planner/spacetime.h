@@ -26,16 +26,18 @@ struct SpaceTimeObstacle {
   double t1 = kForever;
   VecX velocity;     ///< m/s during the piece
   VecX offset_t0;    ///< body translation at t0
-  /// Spatial faces first (one per body face, inflated), then `t >= t0`
+  /// Spatial faces first (the inflated body's), then `t >= t0`
   /// (omitted when t0 <= the first time of interest), then `t <= t1`
   /// (omitted when t1 is infinite).
   std::vector<SpaceTimeFace> faces;
+  std::size_t spatial_faces = 0;  ///< how many of `faces` are spatial
 };
 
-/// Builds one space-time polytope per motion piece of every obstacle, each
-/// spatial face pushed out by `inflation` (m). Inflating the faces is
-/// conservative for a disc robot: the inflated polytope holds the Minkowski
-/// sum of body and disc (its corners are sharp where the sum is round).
+/// Builds one space-time polytope per motion piece of every obstacle, the
+/// body grown by `inflation` (m): each face pushed out, and in 2D each corner
+/// cut by a face tangent to the rounded corner of body + disc. Conservative:
+/// the grown polytope holds the Minkowski sum of body and disc, and exceeds
+/// it only near corners (by at most 8.2 % of the inflation at a right angle).
 /// Pieces that end before `t_begin` are dropped, and the `t >= t0` face is
 /// left out when t0 <= t_begin.
 std::vector<SpaceTimeObstacle> buildSpaceTimeObstacles(const Scenario& scenario,

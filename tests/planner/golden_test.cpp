@@ -1,0 +1,80 @@
+// Golden scenarios: each arrival time pinned to 1e-6 s, with the reason it
+// is right in the scenario's description.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stplan/io/io.h"
+#include "stplan/planner/checker.h"
+#include "stplan/planner/planner.h"
+#include "test_util.h"
+
+namespace stplan::planner {
+namespace {
+
+Plan planFile(const std::string& name, const PlannerOptions& options = {}) {
+  const Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/" + name + ".json"));
+  Plan p = plan(sc, options);
+  if (p.status == PlanStatus::kSolved) {
+    const CheckReport r = checkTrajectory(applyOverrides(sc, options), p.trajectory);
+    EXPECT_TRUE(r.valid) << name << ": " << (r.problems.empty() ? "" : r.problems[0]);
+    EXPECT_GE(r.min_clearance, sc.robot.safety_margin - 1e-9) << name;
+  }
+  return p;
+}
+
+TEST(Golden, WaitForAFasterObstacle) {
+  // Hand computation in scenarios/wait.json: 5.25 s waiting point + 6 m.
+  const Plan p = planFile("wait");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.arrivalTime(), 11.25, 1e-6);
+  // The robot really waits: some segment lasts longer than its travel needs.
+  bool waited = false;
+  for (std::size_t i = 1; i < p.trajectory.size(); ++i) {
+    const double dt = p.trajectory[i].t - p.trajectory[i - 1].t;
+    const double travel = (p.trajectory[i].x - p.trajectory[i - 1].x).cwiseAbs().maxCoeff();
+    waited = waited || dt > travel + 0.1;
+  }
+  EXPECT_TRUE(waited);
+}
+
+TEST(Golden, StaticMaze) {
+  // 16 m of x travel plus one second at each wall end (scenarios/maze.json).
+  const Plan p = planFile("maze");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.arrivalTime(), 18.0, 1e-6);
+}
+
+TEST(Golden, DiscRobotOverAWall) {
+  // Climb 7.5 m, cross sqrt(2) m between the corner cuts, descend 7.5 m.
+  const Plan p = planFile("disc");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.arrivalTime(), 15.0 + std::sqrt(2.0), 1e-6);
+}
+
+TEST(Golden, InfeasibleWithinTheHorizon) {
+  const Plan p = planFile("infeasible");
+  EXPECT_EQ(p.status, PlanStatus::kInfeasible);
+  EXPECT_FALSE(p.reason.empty());
+  // With a longer horizon the wall moves away at t = 25 and the robot gets through.
+  Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/infeasible.json"));
+  sc.horizon = 40.0;
+  const Plan later = plan(sc);
+  ASSERT_EQ(later.status, PlanStatus::kSolved) << later.reason;
+  EXPECT_TRUE(checkTrajectory(sc, later.trajectory).valid);
+  EXPECT_GT(later.arrivalTime(), 25.0);
+}
+
+TEST(Golden, Figure4Durations) {
+  // The paper's durations for the three robot speeds (reconstructed scene).
+  for (const auto& [vmax, duration] : {std::pair{1.5, 4.0}, {1.0, 7.0}, {0.5, 14.0}}) {
+    PlannerOptions o;
+    o.vmax = vmax;
+    const Plan p = planFile("figure4", o);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    EXPECT_NEAR(p.arrivalTime(), duration, 0.05) << "vmax " << vmax;
+  }
+}
+
+}  // namespace
+}  // namespace stplan::planner
