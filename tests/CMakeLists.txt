@@ -18,6 +18,9 @@ endfunction()
 stplan_test(test_geometry
   SOURCES planner/polytope_test.cpp planner/spacetime_test.cpp
   LIBS stplan_planner stplan_io)
+stplan_test(test_planner
+  SOURCES planner/planner_test.cpp planner/golden_test.cpp
+  LIBS stplan_planner stplan_io)
 stplan_test(test_checker
   SOURCES planner/checker_test.cpp
   LIBS stplan_planner stplan_io)
