@@ -41,3 +41,12 @@ stplan_test(test_sim_cli
   SOURCES sim/sim_cli_test.cpp
   LIBS stplan_planner stplan_io)
 add_dependencies(test_sim_cli stplan)
+
+# render/: OSMesa frames, PNG, video and Figure 4 (issue 5).
+stplan_test(test_render
+  SOURCES render/render_test.cpp render/png_video_test.cpp render/figure4_test.cpp
+  LIBS stplan_render stplan_planner stplan_io)
+stplan_test(test_render_cli
+  SOURCES render/render_cli_test.cpp
+  LIBS stplan_render stplan_planner stplan_io)
+add_dependencies(test_render_cli stplan)

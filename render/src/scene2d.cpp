@@ -17,6 +17,8 @@ using planner::VecX;
 const Rgba kWhite{255, 255, 255, 255};
 const Rgba kBlack{0, 0, 0, 255};
 const Rgba kStartGoal{60, 60, 60, 255};
+constexpr float kDotRadius = 6.5f;         // robot marker in snapshots, px at 800 px
+constexpr float kStepMarkerRadius = 5.0f;  // time-step markers in paths mode, px at 800 px
 
 /// The body's vertices at time t, translated and in angular order around
 /// the centroid (a convex polygon's vertices in any order sort this way).
@@ -109,7 +111,7 @@ void drawLegend(Painter& p, const std::vector<RobotTrack>& robots, const PlotFra
     const float cy = box.y0 + pad + row * (static_cast<float>(i) + 0.5f);
     const Vec2 c{box.x0 + pad + swatch * 0.5f, cy};
     drawTrail(p, *named[i], {{c.x - swatch * 0.5f, cy}, {c.x + swatch * 0.5f, cy}}, 2 * z.scale, z.scale);
-    drawMarker(p, *named[i], c, 5.0f * z.scale * static_cast<float>(named[i]->marker_scale), z.scale);
+    drawMarker(p, *named[i], c, kStepMarkerRadius * z.scale * static_cast<float>(named[i]->marker_scale), z.scale);
     p.text(named[i]->label, {box.x0 + pad * 2 + swatch, cy}, z.tick_font, kBlack, HAlign::kLeft, VAlign::kMiddle);
   }
 }
@@ -134,6 +136,9 @@ void drawObstaclePaths(Painter& p, const Scenario& s, const PlotFrame& f, const 
       const std::vector<Vec2> end = obstacleOutline(o, until, f);
       p.fillConvex(end, withAlpha(color, 0.12f));
       p.dashedPolyline(end, std::max(1.0f, 1.4f * z.scale), 6 * z.scale, 4 * z.scale, ink, true);
+      if (style.obstacle_labels && !o.id.empty()) {
+        p.text(o.id, obstacleCenter(o, until, f), labelSize(end, z), ink, HAlign::kCenter, VAlign::kMiddle);
+      }
     }
     drawObstacle(p, o, i, 0.0, f, z, style, 0.55f);
     if (!moves) continue;
@@ -154,7 +159,7 @@ void drawTrajectoryWithMarkers(Painter& p, const RobotTrack& r, const PlotFrame&
   for (const planner::Waypoint& w : r.trajectory) pts.push_back(f.toPixel(w.x[0], w.x[1]));
   drawTrail(p, r, pts, std::max(1.0f, 1.3f * z.scale), z.scale);
   const double t0 = r.trajectory.front().t, t1 = r.trajectory.back().t;
-  const float radius = 4.2f * z.scale * static_cast<float>(r.marker_scale);
+  const float radius = kStepMarkerRadius * z.scale * static_cast<float>(r.marker_scale);
   for (long k = static_cast<long>(std::ceil(t0 / step - 1e-9)); k * step <= t1 + 1e-9; ++k) {
     const VecX x = planner::positionAt(r.trajectory, k * step);
     drawMarker(p, r, f.toPixel(x[0], x[1]), radius, z.scale);
@@ -242,7 +247,7 @@ void drawScene2D(Painter& p, const PixelRect& box, const Scenario& s, const std:
       const VecX x = planner::positionAt(it->trajectory, t);
       const Vec2 c = f.toPixel(x[0], x[1]);
       const float disc = static_cast<float>(it->radius_m) * f.pixelsPerMetre();
-      const float dot = 5.5f * z.scale * static_cast<float>(it->marker_scale);
+      const float dot = kDotRadius * z.scale * static_cast<float>(it->marker_scale);
       if (disc > dot) {
         // A disc robot big enough to see: its true extent, then a small marker.
         p.fillCircle(c, disc, withAlpha(it->color, 0.3f));
