@@ -58,6 +58,13 @@ bool checkKinematics(const planner::Scenario& sc, const planner::Trajectory& tr,
   if (!r.starts_at_start) r.problems.push_back("trajectory[0]: not at robot.start");
   r.reaches_goal = (tr.back().x - robot.goal).norm() <= kEndpointTolerance;
   if (!r.reaches_goal) r.problems.push_back("trajectory: last row is not at robot.goal");
+  r.objective_ok = true;
+  if (sc.objective.type == planner::ObjectiveType::kFixedTime && sc.objective.final_time &&
+      std::abs(tr.back().t - *sc.objective.final_time) > kEndpointTolerance) {
+    r.objective_ok = false;
+    r.problems.push_back("trajectory: arrives at t = " + num(tr.back().t) + ", objective.final_time is " +
+                         num(*sc.objective.final_time));
+  }
   return monotone;
 }
 

@@ -11,8 +11,8 @@ namespace stplan::sim::internal {
 inline constexpr double kSpeedTolerance = 1e-7;     ///< relative slack on vmax
 inline constexpr double kEndpointTolerance = 1e-6;  ///< m, start/goal/workspace
 
-/// Fills time_ok, speed_ok, workspace_ok, starts_at_start, reaches_goal and
-/// their problem lines. Returns false when time runs backwards (the
+/// Fills time_ok, speed_ok, workspace_ok, starts_at_start, reaches_goal,
+/// objective_ok and their problem lines. Returns false when time runs backwards (the
 /// trajectory cannot be replayed then).
 bool checkKinematics(const planner::Scenario& scenario, const planner::Trajectory& trajectory,
                      ReplayReport& report);

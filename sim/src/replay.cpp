@@ -296,7 +296,8 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
   r.collision_free = r.contacts.empty();
   r.safe_at_goal = !in_contact_at_goal;
   if (!r.safe_at_goal) r.problems.push_back("an obstacle touches the robot while it rests at the goal");
-  r.valid = r.collision_free && r.speed_ok && r.time_ok && r.workspace_ok && r.starts_at_start && r.reaches_goal;
+  r.valid = r.collision_free && r.speed_ok && r.time_ok && r.workspace_ok && r.starts_at_start && r.reaches_goal &&
+            r.objective_ok;
   return r;
 }
 

@@ -50,6 +50,7 @@ std::string replayReportToJson(const planner::Scenario& scenario, const ReplayRe
   j["starts_at_start"] = r.starts_at_start;
   j["time_ok"] = r.time_ok;
   j["workspace_ok"] = r.workspace_ok;
+  j["objective_ok"] = r.objective_ok;
   j["safe_at_goal"] = r.safe_at_goal;
   j["problems"] = r.problems;
   j["dt"] = r.dt;

@@ -51,9 +51,10 @@ StepClock::StepClock(const planner::Scenario& sc, const planner::Trajectory& tr,
   for (std::size_t i = 0; i + 1 < events_.size(); ++i) {
     // The 1e-9 keeps a gap of exactly k * dt from rounding up to k + 1 steps.
     const double n = std::ceil((events_[i + 1] - events_[i]) / dt * (1.0 - 1e-9));
-    const long steps = std::max(1L, static_cast<long>(std::min(n, 9e18)));
+    // Saturates far beyond any step limit instead of overflowing.
+    const long steps = std::max(1L, static_cast<long>(std::min(n, 1e15)));
     substeps_.push_back(steps);
-    count_ += steps;
+    count_ = std::min(count_ + steps, 1'000'000'000'000'000L);
   }
 }
 

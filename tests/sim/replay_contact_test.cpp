@@ -205,6 +205,12 @@ TEST(ReplayContact, KinematicProblemsMakeItInvalid) {
   const sim::ReplayReport short_of_goal = replayTrajectory(sc, traj({{0, 0, 0}, {5, 5, 0}}));
   EXPECT_FALSE(short_of_goal.reaches_goal);
   EXPECT_FALSE(short_of_goal.valid);
+  planner::Scenario fixed = sc;
+  fixed.objective = {planner::ObjectiveType::kFixedTime, 12.0};
+  const sim::ReplayReport early = replayTrajectory(fixed, traj({{0, 0, 0}, {10, 10, 0}}));
+  EXPECT_FALSE(early.objective_ok);
+  EXPECT_FALSE(early.valid);
+  EXPECT_TRUE(replayTrajectory(fixed, traj({{0, 0, 0}, {12, 10, 0}})).valid);
   const sim::ReplayReport backwards = replayTrajectory(sc, traj({{0, 0, 0}, {5, 5, 0}, {4, 10, 0}}));
   EXPECT_FALSE(backwards.time_ok);
   EXPECT_FALSE(backwards.valid);

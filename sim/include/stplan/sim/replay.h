@@ -85,6 +85,7 @@ struct ReplayReport {
   bool workspace_ok = false;
   bool starts_at_start = false;
   bool reaches_goal = false;
+  bool objective_ok = false;     ///< fixed_time: arrives at objective.final_time
   bool safe_at_goal = false;     ///< no contact while resting at the goal
   std::vector<std::string> problems;  ///< one line per failed check or contact
   double dt = 0.0;               ///< the step option, s
