@@ -35,8 +35,8 @@ add_dependencies(test_cli stplan)
 # sim/: the Box2D replay (issue 4).
 stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
-          sim/agreement_test.cpp
-  LIBS stplan_sim stplan_planner stplan_io)
+          sim/agreement_test.cpp sim/report_test.cpp
+  LIBS stplan_sim stplan_planner stplan_io nlohmann_json::nlohmann_json)
 stplan_test(test_sim_cli
   SOURCES sim/sim_cli_test.cpp
   LIBS stplan_planner stplan_io)
