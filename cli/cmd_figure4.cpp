@@ -82,7 +82,7 @@ Action addFigure4Command(CLI::App& app) {
     std::string output = "out/figure4";
     std::string scenario = std::string(STPLAN_SOURCE_DIR) + "/scenarios/figure4.json";
     bool frames = false;
-    int fps = 30, panel_px = 520, video_px = 720;
+    int fps = 25, panel_px = 520, video_px = 640;
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(

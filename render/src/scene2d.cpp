@@ -116,38 +116,55 @@ void drawLegend(Painter& p, const std::vector<RobotTrack>& robots, const PlotFra
   }
 }
 
+/// Text with a white halo, legible over lines and fills.
+void haloText(Painter& p, const std::string& text, Vec2 pos, int size, Rgba ink) {
+  const Rgba halo = withAlpha(kWhite, 0.85f);
+  for (const Vec2 d : {Vec2{-1, 0}, Vec2{1, 0}, Vec2{0, -1}, Vec2{0, 1}, Vec2{-1, -1}, Vec2{1, 1}, Vec2{-1, 1},
+                       Vec2{1, -1}}) {
+    p.text(text, {pos.x + d.x, pos.y + d.y}, size, halo, HAlign::kCenter, VAlign::kMiddle);
+  }
+  p.text(text, pos, size, ink, HAlign::kCenter, VAlign::kMiddle);
+}
+
 /// Figure 4(h): every obstacle's path from its position at 0 to the one at
-/// `until`, with arrows at the velocity switches and a dot per time step.
+/// `until`, with an arrow on each piece and a dot per time step. Drawn in
+/// layers (ends, starts, paths, labels) so that no obstacle hides another's path.
 void drawObstaclePaths(Painter& p, const Scenario& s, const PlotFrame& f, const PlotSizes& z, double until,
                        double step, const FrameStyle& style) {
+  auto moves = [&](const Obstacle& o) { return (o.offsetAt(until) - o.offsetAt(0)).norm() > 1e-9; };
+  auto ink = [](std::size_t i) { return mix(obstacleColor(i), kBlack, 0.45f); };
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (!moves(s.obstacles[i])) continue;
+    // The final position: dashed outline, so it reads as "where it ends up".
+    const std::vector<Vec2> end = obstacleOutline(s.obstacles[i], until, f);
+    p.fillConvex(end, withAlpha(obstacleColor(i), 0.12f));
+    p.dashedPolyline(end, std::max(1.0f, 1.4f * z.scale), 6 * z.scale, 4 * z.scale, ink(i), true);
+  }
+  FrameStyle unlabelled = style;
+  unlabelled.obstacle_labels = false;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) drawObstacle(p, s.obstacles[i], i, 0.0, f, z, unlabelled, 0.5f);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
-    const Rgba color = obstacleColor(i), ink = mix(color, kBlack, 0.45f);
-    std::vector<double> times{0.0};
+    if (!moves(o)) continue;
+    std::vector<Vec2> path{obstacleCenter(o, 0.0, f)};
     for (const planner::MotionSpan& span : o.spans()) {
-      if (span.t0 > 1e-12 && span.t0 < until - 1e-12) times.push_back(span.t0);
+      if (span.t0 > 1e-12 && span.t0 < until - 1e-12) path.push_back(obstacleCenter(o, span.t0, f));
     }
-    times.push_back(until);
-    std::vector<Vec2> path;
-    for (double t : times) path.push_back(obstacleCenter(o, t, f));
-    const bool moves = (o.offsetAt(until) - o.offsetAt(0)).norm() > 1e-9;
-    if (moves) {
-      // The final position: dashed outline, so it reads as "where it ends up".
-      const std::vector<Vec2> end = obstacleOutline(o, until, f);
-      p.fillConvex(end, withAlpha(color, 0.12f));
-      p.dashedPolyline(end, std::max(1.0f, 1.4f * z.scale), 6 * z.scale, 4 * z.scale, ink, true);
-      if (style.obstacle_labels && !o.id.empty()) {
-        p.text(o.id, obstacleCenter(o, until, f), labelSize(end, z), ink, HAlign::kCenter, VAlign::kMiddle);
-      }
-    }
-    drawObstacle(p, o, i, 0.0, f, z, style, 0.55f);
-    if (!moves) continue;
-    p.polyline(path, std::max(1.0f, 1.6f * z.scale), ink);
+    path.push_back(obstacleCenter(o, until, f));
+    p.polyline(path, std::max(1.0f, 1.6f * z.scale), ink(i));
     for (std::size_t k = 1; k < path.size(); ++k) {
+      // Arrows mid-piece: the ends are where labels and other obstacles sit.
       const Vec2 d{path[k].x - path[k - 1].x, path[k].y - path[k - 1].y};
-      if (std::hypot(d.x, d.y) > 14 * z.scale) p.arrowhead(path[k], d, 11 * z.scale, ink);
+      const Vec2 mid{(path[k].x + path[k - 1].x) * 0.5f + d.x * 0.08f, (path[k].y + path[k - 1].y) * 0.5f + d.y * 0.08f};
+      if (std::hypot(d.x, d.y) > 30 * z.scale) p.arrowhead(mid, d, 14 * z.scale, ink(i));
     }
-    for (int k = 1; k * step < until - 1e-9; ++k) p.fillCircle(obstacleCenter(o, k * step, f), 2.2f * z.scale, ink);
+    for (int k = 1; k * step < until - 1e-9; ++k) p.fillCircle(obstacleCenter(o, k * step, f), 2.2f * z.scale, ink(i));
+  }
+  if (!style.obstacle_labels) return;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const Obstacle& o = s.obstacles[i];
+    if (o.id.empty()) continue;
+    haloText(p, o.id, obstacleCenter(o, 0.0, f), labelSize(obstacleOutline(o, 0.0, f), z), kBlack);
   }
 }
 

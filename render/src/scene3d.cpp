@@ -233,6 +233,7 @@ void drawScene3D(Painter& p, const PixelRect& box, int frame_width, int frame_he
            VAlign::kTop);
   }
   for (double y : yt.values) {
+    if (y == yt.values.front() && y <= lo[1] + 1e-9) continue;  // the corner already shows the last x label
     p.text(formatNumber(y, yt.decimals), cam.project({hi[0], y, lo[2]}), z.tick_font, ink, HAlign::kLeft,
            VAlign::kTop);
   }
