@@ -139,7 +139,8 @@ Figure4Images renderFigure4(Renderer& renderer, const planner::Scenario& scenari
     out.panel_names.emplace_back(1, static_cast<char>('a' + i));
   }
 
-  // The figure: the same panels in a grid of four columns, caption below.
+  // The figure: the panel images in a grid of four columns (copied, not drawn
+  // again: half the rendering), and the caption drawn below them.
   constexpr int kColumns = 4;
   const int margin = std::max(8, side / 26);
   const int rows = static_cast<int>((panels.size() + kColumns - 1) / kColumns);
@@ -148,18 +149,20 @@ Figure4Images renderFigure4(Renderer& renderer, const planner::Scenario& scenari
   TextItem caption;
   caption.text = figureCaption(scenario, tracks, panels.size() - 1, options.notes);
   caption.size_px = caption_px;
-  caption.box = {margin * 2, margin + rows * side + margin, width - margin * 4, 0};
+  caption.box = {margin * 2, margin, width - margin * 4, 0};
   caption.box.height = renderer.textHeight(caption.text, caption_px, caption.box.width);
-  Page page;
-  page.width = width;
-  page.height = caption.box.y + caption.box.height + margin * 2;
-  for (std::size_t i = 0; i < panels.size(); ++i) {
+  Page strip;
+  strip.width = width;
+  strip.height = caption.box.height + margin * 3;
+  strip.texts.push_back(caption);
+  const Image caption_image = renderer.render(strip);
+  const int grid_bottom = margin + rows * side;
+  out.figure = Image(width, grid_bottom + caption_image.height);
+  for (std::size_t i = 0; i < out.panels.size(); ++i) {
     const int col = static_cast<int>(i) % kColumns, row = static_cast<int>(i) / kColumns;
-    page.panels.push_back({{margin + col * side, margin + row * side, side, side}, &scenario, &tracks,
-                           panels[i].first, panels[i].second});
+    blit(out.panels[i], out.figure, margin + col * side, margin + row * side);
   }
-  page.texts.push_back(caption);
-  out.figure = renderer.render(page);
+  blit(caption_image, out.figure, 0, grid_bottom);
   return out;
 }
 

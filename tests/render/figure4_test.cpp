@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "stplan/render/figure4.h"
 #include "test_util.h"
@@ -80,13 +81,21 @@ TEST(Figure4, PanelsFigureAndMarkers) {
   const render::Rgba grey = at(out.panels[7], planner::positionAt(tracks[1].trajectory, 5.0));
   EXPECT_NEAR(grey.r, 150, 10) << render::toHex(grey);
 
-  // The figure holds the panels: panel (a) at its top-left slot.
+  // The figure holds the panels: (a) at its top-left slot, (h) at the bottom right.
   const int margin = std::max(8, 400 / 26);
-  int differing = 0;
-  for (int y = 0; y < 400; ++y) {
-    for (int x = 0; x < 400; ++x) differing += out.figure.at(margin + x, margin + y) != out.panels[0].at(x, y);
+  for (auto [index, x0, y0] : {std::tuple{0, margin, margin}, {7, margin + 3 * 400, margin + 400}}) {
+    int differing = 0;
+    for (int y = 0; y < 400; ++y) {
+      for (int x = 0; x < 400; ++x) differing += out.figure.at(x0 + x, y0 + y) != out.panels[index].at(x, y);
+    }
+    EXPECT_EQ(differing, 0) << "panel " << index;
   }
-  EXPECT_LT(differing, 400 * 400 / 200);
+  // The caption is drawn below the panels.
+  int ink = 0;
+  for (int y = margin + 800; y < out.figure.height; ++y) {
+    for (int x = 0; x < out.figure.width; ++x) ink += out.figure.at(x, y).r < 128;
+  }
+  EXPECT_GT(ink, 2000);
   // Deterministic.
   EXPECT_EQ(render::renderFigure4(renderer, scenario, tracks, options).figure.pixels, out.figure.pixels);
 }
