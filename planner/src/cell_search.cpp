@@ -24,8 +24,8 @@ struct Node {
 // improves on it with plain A* keys (g + h, the LP lower bound) until the
 // lower bound meets the plan's cost or its budget is spent.
 constexpr double kGreedyWeight = 3.0;
-constexpr long kImproveExpansionsMin = 100;
-constexpr double kImproveExpansionsFactor = 4.0;
+constexpr long kImproveExpansionsMin = 30;
+constexpr double kImproveExpansionsFactor = 1.0;
 constexpr double kCostEpsilon = 1e-9;
 constexpr double kTouchTolerance = 1e-7;  // m: a waypoint this close to a face touches it
 
@@ -80,10 +80,12 @@ class Search {
     while (true) {
       if (open_.empty()) {
         if (have_plan_) return found();  // nothing left below the plan: optimal over the graph
-        // Every useful move is explored: widen to the full neighbourhood of
-        // the expanded cells, best first, before declaring infeasibility.
         if (const char* why = limitReached()) return stopped(why);
-        if (!widen()) break;
+        if (exhaustive_) break;  // every simple cell path is explored: infeasible
+        // Every useful move is explored: widen to the full neighbourhood of
+        // the expanded cells, best first; then, before declaring
+        // infeasibility, search every simple path of cells.
+        if (!widen()) startExhaustive();
         continue;
       }
       const Entry e = open_.top();
@@ -93,7 +95,8 @@ class Search {
         continue;
       }
       if (e.goal) {
-        if (tryPlan(e.node, e.key) && !improving_) {
+        if (tryPlan(e.node, e.key) && exhaustive_) return found();
+        if (have_plan_ && !improving_) {
           // First plan: switch to plain A* keys to improve on it.
           improving_ = true;
           result_.first_plan_expansions = result_.nodes_expanded;
@@ -106,15 +109,22 @@ class Search {
         continue;
       }
       const Node& node = nodes_[e.node];
-      const std::string key = cellKey(node.cell);
-      const auto done = closed_.find(key);
-      if (done != closed_.end() && done->second <= node.key + kCostEpsilon) continue;
+      if (!exhaustive_) {
+        const std::string key = cellKey(node.cell);
+        const auto done = closed_.find(key);
+        if (done != closed_.end() && done->second <= node.key + kCostEpsilon) continue;
+        closed_[key] = node.key;
+      }
       if (const char* why = limitReached()) return have_plan_ ? found() : stopped(why);
       if (improving_ && result_.nodes_expanded >= improve_budget) return found();
-      closed_[key] = node.key;
       ++result_.nodes_expanded;
       expanded_.push_back(e.node);
-      expand(e.node, /*all=*/false);
+      if (exhaustive_) {
+        expand(e.node, false);
+        expand(e.node, true);
+      } else {
+        expand(e.node, /*all=*/false);
+      }
     }
     result_.status = SearchStatus::kExhausted;
     result_.reason = "the cell graph within the horizon is exhausted: no collision-free motion";
@@ -373,14 +383,41 @@ class Search {
         child.rows.push_back({child.depth, j, current});
         child.rows.push_back({child.depth, j, static_cast<std::uint16_t>(f)});
         if (!evaluate(child)) continue;
-        const std::string key = cellKey(child.cell);  // after evaluate(): it may re-choose faces
-        const auto seen = best_key_.find(key);
-        if (seen != best_key_.end() && seen->second <= child.key + kCostEpsilon) continue;
+        if (exhaustive_) {
+          if (onPath(id, child.cell)) continue;  // a shortest plan never repeats a cell
+        } else {
+          const std::string key = cellKey(child.cell);  // after evaluate(): it may re-choose faces
+          const auto seen = best_key_.find(key);
+          if (seen != best_key_.end() && seen->second <= child.key + kCostEpsilon) continue;
+        }
         if (have_plan_ && child.key >= result_.value - kCostEpsilon) continue;
         push(std::move(child));
       }
     }
     nodes_[id].fully_expanded = all;
+  }
+
+  // Merging paths by cell (as above) can lose a plan: the same cell entered
+  // elsewhere or at another time may lead on where the kept entry cannot.
+  // A plan never needs a cell twice (the part between two visits can be
+  // replaced by one straight segment inside the convex cell, which the speed
+  // limit allows by the triangle inequality), so searching every simple
+  // path of cells is complete; it is the last resort before "infeasible".
+  void startExhaustive() {
+    exhaustive_ = true;
+    open_ = {};
+    Node root = nodes_[0];
+    root.parent = -1;
+    nodes_.push_back(root);
+    const int id = static_cast<int>(nodes_.size()) - 1;
+    open_.push({nodes_[id].key, nodes_[id].key, 0.0, order_++, id, false});
+  }
+
+  bool onPath(int id, const Cell& cell) const {
+    for (int at = id; at >= 0; at = nodes_[at].parent) {
+      if (nodes_[at].cell == cell) return true;
+    }
+    return false;
   }
 
   bool widen() {
@@ -407,6 +444,7 @@ class Search {
   std::vector<int> expanded_;
   long order_ = 0;
   bool have_plan_ = false;
+  bool exhaustive_ = false;
   bool improving_ = false;
   SearchResult result_;
 };
