@@ -78,3 +78,43 @@ TEST(Golden, Figure4Durations) {
 
 }  // namespace
 }  // namespace stplan::planner
+
+namespace stplan::planner {
+namespace {
+
+TEST(Golden, FixedTimeArrivesThenOnTheShortWayRound) {
+  const Plan p = planFile("fixed_time");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.arrivalTime(), 20.0, 1e-6);
+  const double shortest = 2.0 * std::hypot(4.0, 1.0) + 2.0;
+  EXPECT_GE(p.length(), shortest - 1e-6);
+  EXPECT_LE(p.length(), shortest * 1.005);
+}
+
+TEST(Golden, MinDistanceWaitsForTheGate) {
+  const Plan p = planFile("min_distance");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.length(), 10.0, 1e-6);
+  EXPECT_GE(p.arrivalTime(), 7.0 + 5.5 - 1e-6);  // the gate opens at y = 0 at t = 7
+  EXPECT_LE(p.arrivalTime(), 40.0);
+}
+
+TEST(Golden, EuclideanSpeedRoundASquare) {
+  // Speeds of the inscribed 32-gon along the path's two directions.
+  const double facet = std::cos(M_PI / 32.0);
+  const double along_41 = facet / std::cos(std::atan2(1.0, 4.0) - 2.0 * M_PI / 32.0);
+  const double expected = 2.0 * std::sqrt(17.0) / along_41 + 2.0 / facet;
+  const Plan p = planFile("euclidean");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.arrivalTime(), expected, 1e-6);
+  EXPECT_NEAR(expected, 10.285993, 1e-6);
+}
+
+TEST(Golden, ThreeDimensionalGapUnderARisingPlug) {
+  const Plan p = planFile("space3d");
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_NEAR(p.arrivalTime(), 8.5 + 5.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace stplan::planner
