@@ -5,6 +5,7 @@ add_executable(stplan
   cmd_plan.cpp
   cmd_validate.cpp
   cmd_run.cpp
+  cmd_generate.cpp
   cmd_render.cpp
   cmd_figure4.cpp
 )

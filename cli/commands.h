@@ -23,5 +23,6 @@ Action addValidateCommand(CLI::App& app);
 Action addRunCommand(CLI::App& app);
 Action addRenderCommand(CLI::App& app);
 Action addFigure4Command(CLI::App& app);
+Action addGenerateCommand(CLI::App& app);
 
 }  // namespace stplan::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add(addRunCommand);
   add(addRenderCommand);
   add(addFigure4Command);
+  add(addGenerateCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
