@@ -62,5 +62,49 @@ TEST(Cli, BadInputIsOneErrorAndNoOutput) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, PlanThenCheck) {
+  const auto dir = tempDir("cli_plan");
+  const std::string plan = (dir / "wait.plan.json").string();
+  const RunResult r = runStplan("plan " + sourcePath("scenarios/wait.json") + " -o " + plan);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("solved: arrival 11.25"), std::string::npos) << r.output;
+  EXPECT_EQ(runStplan("check " + sourcePath("scenarios/wait.json") + " " + plan).status, 0);
+  const std::string text = io::readFile(plan);
+  EXPECT_NE(text.find("\"format\": \"stplan-plan/1\""), std::string::npos);
+  EXPECT_NE(text.find("\"nodes_expanded\""), std::string::npos);
+  // A slower robot (--vmax) arrives later.
+  const RunResult slow = runStplan("plan " + sourcePath("scenarios/maze.json") + " --vmax 0.5");
+  EXPECT_NE(slow.output.find("arrival 36"), std::string::npos) << slow.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, PlanInfeasibleAndBadOptions) {
+  const auto dir = tempDir("cli_plan_bad");
+  const std::string out = (dir / "p.json").string();
+  const RunResult r = runStplan("plan " + sourcePath("scenarios/infeasible.json") + " -o " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(io::readFile(out).find("\"status\": \"infeasible\""), std::string::npos);
+  EXPECT_EQ(runStplan("plan " + sourcePath("scenarios/wait.json") + " --vmax -1").status, 1);
+  EXPECT_EQ(runStplan("plan " + sourcePath("scenarios/wait.json") + " --objective fastest").status, 1);
+  const RunResult fixed = runStplan("plan " + sourcePath("scenarios/wait.json") + " --objective fixed_time");
+  EXPECT_EQ(fixed.status, 1);
+  EXPECT_NE(fixed.output.find("--final-time"), std::string::npos) << fixed.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, GenerateIsDeterministic) {
+  const auto dir = tempDir("cli_generate");
+  const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
+  EXPECT_EQ(runStplan("generate --seed 5 --obstacles 12 --pieces 3 --shapes box,polygon --speed-ratio 2 -o " + a).status, 0);
+  EXPECT_EQ(runStplan("generate --seed 5 --obstacles 12 --pieces 3 --shapes box,polygon --speed-ratio 2 -o " + b).status, 0);
+  EXPECT_EQ(io::readFile(a), io::readFile(b));
+  const planner::Scenario sc = io::readScenarioFile(a);
+  EXPECT_EQ(sc.obstacles.size(), 12u);
+  EXPECT_EQ(runStplan("generate --seed 6 --obstacles 12 -o " + b).status, 0);
+  EXPECT_NE(io::readFile(a), io::readFile(b));
+  EXPECT_EQ(runStplan("generate --size 2 1").status, 1);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace stplan::test
