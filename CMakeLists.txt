@@ -50,7 +50,7 @@ endif()
 # CMake package so that another project can find_package(stplan).
 include(CMakePackageConfigHelpers)
 set(STPLAN_LIBRARIES stplan_planner stplan_io)
-foreach(lib stplan_sim stplan_render)
+foreach(lib stplan_sim stplan_render stplan_stress)
   if(TARGET ${lib})
     list(APPEND STPLAN_LIBRARIES ${lib})
   endif()
@@ -61,7 +61,7 @@ install(TARGETS ${STPLAN_LIBRARIES}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir planner/include planner/io/include sim/include render/include)
+foreach(dir planner/include planner/io/include sim/include render/include stress/include)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
     install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endif()

@@ -17,3 +17,6 @@ target_link_libraries(stplan PRIVATE stplan_sim)
 target_link_libraries(stplan PRIVATE stplan_render stplan_sim)
 set_source_files_properties(cmd_figure4.cpp PROPERTIES
   COMPILE_DEFINITIONS STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# stress and stress-merge (issue 8): random-field batch runs and their report.
+target_sources(stplan PRIVATE cmd_stress.cpp cmd_stress_merge.cpp)
+target_link_libraries(stplan PRIVATE stplan_stress)

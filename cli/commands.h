@@ -24,5 +24,7 @@ Action addRunCommand(CLI::App& app);
 Action addRenderCommand(CLI::App& app);
 Action addFigure4Command(CLI::App& app);
 Action addGenerateCommand(CLI::App& app);
+Action addStressCommand(CLI::App& app);
+Action addStressMergeCommand(CLI::App& app);
 
 }  // namespace stplan::cli

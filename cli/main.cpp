@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   add(addRenderCommand);
   add(addFigure4Command);
   add(addGenerateCommand);
+  add(addStressCommand);
+  add(addStressMergeCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -50,3 +50,12 @@ stplan_test(test_render_cli
   SOURCES render/render_cli_test.cpp
   LIBS stplan_render stplan_planner stplan_io)
 add_dependencies(test_render_cli stplan)
+
+# stress/: random-field stress runs, shards, merge and report (issue 8).
+stplan_test(test_stress
+  SOURCES stress/stress_summary_test.cpp
+  LIBS stplan_stress stplan_planner stplan_io)
+stplan_test(test_stress_cli
+  SOURCES stress/stress_cli_test.cpp
+  LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
+add_dependencies(test_stress_cli stplan)

@@ -1,0 +1,163 @@
+#include "stplan/stress/result.h"
+
+#include <nlohmann/json.hpp>
+
+#include "stplan/io/io.h"
+
+namespace stplan::stress {
+
+namespace {
+
+// Ordered: a line reads seed, size and status first.
+using json = nlohmann::ordered_json;
+
+json optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+}  // namespace
+
+const char* toString(Verdict v) {
+  switch (v) {
+    case Verdict::kNotRun: return "not_run";
+    case Verdict::kValid: return "valid";
+    case Verdict::kCollision: return "collision";
+    case Verdict::kInvalid: return "invalid";
+    case Verdict::kError: return "error";
+  }
+  return "?";
+}
+
+Verdict parseVerdict(const std::string& name, const std::string& where) {
+  for (Verdict v : {Verdict::kNotRun, Verdict::kValid, Verdict::kCollision, Verdict::kInvalid, Verdict::kError}) {
+    if (name == toString(v)) return v;
+  }
+  throw io::InputError(where + ": unknown verdict \"" + name + "\"");
+}
+
+const char* toString(FailureKind k) {
+  switch (k) {
+    case FailureKind::kNone: return "none";
+    case FailureKind::kCollision: return "collision";
+    case FailureKind::kDisagreement: return "disagreement";
+    case FailureKind::kInvalid: return "invalid";
+    case FailureKind::kError: return "error";
+    case FailureKind::kNoPlan: return "no_plan";
+  }
+  return "?";
+}
+
+bool ScenarioResult::disagree() const {
+  const auto ran = [](Verdict v) { return v != Verdict::kNotRun && v != Verdict::kError; };
+  return ran(exact) && ran(replay) && exact != replay;
+}
+
+FailureKind ScenarioResult::failure() const {
+  // Order matters: a disagreement is the most specific finding (one checker
+  // saw a contact the other did not), then any contact, then the rest.
+  if (disagree()) return FailureKind::kDisagreement;
+  if (exact == Verdict::kCollision || replay == Verdict::kCollision) return FailureKind::kCollision;
+  if (exact == Verdict::kError || replay == Verdict::kError) return FailureKind::kError;
+  if (exact == Verdict::kInvalid || replay == Verdict::kInvalid) return FailureKind::kInvalid;
+  if (status == "failed") return FailureKind::kNoPlan;
+  return FailureKind::kNone;
+}
+
+bool ScenarioResult::fatal() const {
+  const FailureKind k = failure();
+  return k != FailureKind::kNone && k != FailureKind::kNoPlan;
+}
+
+std::string failureFolder(const ScenarioResult& r) { return "failures/seed-" + std::to_string(r.seed); }
+
+std::string resultToJsonLine(const ScenarioResult& r) {
+  json j;
+  j["index"] = r.index;
+  j["seed"] = r.seed;
+  j["obstacles"] = r.obstacles;
+  j["status"] = r.status;
+  j["arrival_time"] = optional(r.arrival_time);
+  j["lower_bound"] = optional(r.lower_bound);
+  j["gap"] = optional(r.gap);
+  j["nodes_expanded"] = r.nodes_expanded;
+  j["lps_solved"] = r.lps_solved;
+  j["exact"] = toString(r.exact);
+  j["replay"] = toString(r.replay);
+  j["agree"] = !r.disagree();
+  j["exact_min_clearance"] = optional(r.exact_min_clearance);
+  j["replay_min_clearance"] = optional(r.replay_min_clearance);
+  j["in_band"] = r.in_band;
+  j["replay_steps"] = r.replay_steps;
+  j["failure"] = r.failure() == FailureKind::kNone ? json(nullptr) : json(toString(r.failure()));
+  j["reason"] = r.reason;
+  j["problem"] = r.problem;
+  j["plan_seconds"] = r.plan_seconds;
+  j["check_seconds"] = r.check_seconds;
+  j["replay_seconds"] = r.replay_seconds;
+  // Replace: a planner reason or obstacle id is user text and may hold bad UTF-8.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+ScenarioResult parseResultLine(const std::string& line, const std::string& where) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::parse_error& e) {
+    throw io::InputError(where + ": not a JSON line (" + std::string(e.what()) + ")");
+  }
+  if (!j.is_object()) throw io::InputError(where + ": expected a JSON object");
+  auto field = [&](const char* key) -> const json& {
+    if (!j.contains(key)) throw io::InputError(where + ": " + key + ": missing");
+    return j.at(key);
+  };
+  auto number = [&](const char* key) -> double {
+    const json& v = field(key);
+    if (!v.is_number()) throw io::InputError(where + ": " + key + ": expected a number");
+    return v.get<double>();
+  };
+  auto integer = [&](const char* key) -> long long {
+    const json& v = field(key);
+    if (!v.is_number_integer()) throw io::InputError(where + ": " + key + ": expected a whole number");
+    return v.get<long long>();
+  };
+  auto text = [&](const char* key) -> std::string {
+    const json& v = field(key);
+    if (!v.is_string()) throw io::InputError(where + ": " + key + ": expected a string");
+    return v.get<std::string>();
+  };
+  auto maybe = [&](const char* key) -> std::optional<double> {
+    if (field(key).is_null()) return std::nullopt;
+    return number(key);
+  };
+  ScenarioResult r;
+  r.index = static_cast<long>(integer("index"));
+  if (r.index < 0) throw io::InputError(where + ": index: must be >= 0");
+  const json& seed = field("seed");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {
+    throw io::InputError(where + ": seed: expected a whole number >= 0");
+  }
+  r.seed = seed.get<std::uint64_t>();
+  r.obstacles = static_cast<int>(integer("obstacles"));
+  r.status = text("status");
+  if (r.status != "solved" && r.status != "infeasible" && r.status != "failed") {
+    throw io::InputError(where + ": status: expected solved, infeasible or failed");
+  }
+  r.arrival_time = maybe("arrival_time");
+  r.lower_bound = maybe("lower_bound");
+  r.gap = maybe("gap");
+  r.nodes_expanded = number("nodes_expanded");
+  r.lps_solved = number("lps_solved");
+  r.exact = parseVerdict(text("exact"), where + ": exact");
+  r.replay = parseVerdict(text("replay"), where + ": replay");
+  r.exact_min_clearance = maybe("exact_min_clearance");
+  r.replay_min_clearance = maybe("replay_min_clearance");
+  if (!field("in_band").is_boolean()) throw io::InputError(where + ": in_band: expected true or false");
+  r.in_band = field("in_band").get<bool>();
+  r.replay_steps = static_cast<long>(integer("replay_steps"));
+  r.reason = text("reason");
+  r.problem = text("problem");
+  r.plan_seconds = number("plan_seconds");
+  r.check_seconds = number("check_seconds");
+  r.replay_seconds = number("replay_seconds");
+  return r;
+}
+
+}  // namespace stplan::stress

@@ -1,0 +1,242 @@
+#include "stplan/stress/summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "stplan/io/io.h"
+
+namespace stplan::stress {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+double rank(const std::vector<double>& sorted, double q) {
+  const std::size_t n = sorted.size();
+  const std::size_t r = static_cast<std::size_t>(std::ceil(q * static_cast<double>(n)));
+  return sorted[std::clamp<std::size_t>(r, 1, n) - 1];
+}
+
+json toJson(const Percentiles& p) {
+  return {{"count", p.count}, {"min", p.min}, {"p50", p.p50}, {"p90", p.p90}, {"p95", p.p95},
+          {"p99", p.p99},     {"max", p.max}, {"mean", p.mean}};
+}
+
+const char* shapesLabel(const planner::FieldOptions& f) {
+  if (f.boxes && f.polygons) return "box,polygon";
+  return f.polygons ? "polygon" : "box";
+}
+
+json optionsToJson(const StressOptions& o) {
+  const planner::FieldOptions& f = o.field;
+  return {{"seed", o.seed},
+          {"count", o.count},
+          {"obstacles", o.obstacles},
+          {"pieces", f.max_pieces},
+          {"shapes", shapesLabel(f)},
+          {"speed_ratio", f.speed_ratio},
+          {"size", {f.min_size, f.max_size}},
+          {"workspace", f.workspace},
+          {"vmax", f.vmax},
+          {"radius", f.radius},
+          {"safety_margin", f.safety_margin},
+          {"time_limit_s", o.time_limit_s},
+          {"node_limit", o.node_limit},
+          {"dt", o.dt}};
+}
+
+}  // namespace
+
+Percentiles percentiles(std::vector<double> values) {
+  Percentiles p;
+  p.count = static_cast<long>(values.size());
+  if (values.empty()) return p;
+  double sum = 0;
+  for (double v : values) sum += v;
+  p.mean = sum / static_cast<double>(values.size());
+  std::sort(values.begin(), values.end());
+  p.min = values.front();
+  p.max = values.back();
+  p.p50 = rank(values, 0.50);
+  p.p90 = rank(values, 0.90);
+  p.p95 = rank(values, 0.95);
+  p.p99 = rank(values, 0.99);
+  return p;
+}
+
+Summary summarize(const std::vector<ScenarioResult>& unordered) {
+  // Scenario order: sums (means) then do not depend on which thread or
+  // shard finished first.
+  std::vector<const ScenarioResult*> results;
+  for (const ScenarioResult& r : unordered) results.push_back(&r);
+  std::sort(results.begin(), results.end(), [](auto* a, auto* b) { return a->index < b->index; });
+
+  Summary s;
+  std::vector<double> gap, exact_clear, replay_clear, nodes, plan_s, scenario_s;
+  std::map<int, std::vector<const ScenarioResult*>> groups;
+  for (const ScenarioResult* r : results) {
+    ++s.done;
+    s.solved += r->status == "solved";
+    s.infeasible += r->status == "infeasible";
+    s.failed += r->status == "failed";
+    const bool exact_hit = r->exact == Verdict::kCollision, replay_hit = r->replay == Verdict::kCollision;
+    s.exact_collisions += exact_hit;
+    s.replay_collisions += replay_hit;
+    s.collisions += exact_hit || replay_hit;
+    if (r->disagree()) {
+      ++s.disagreements;
+      s.disagreements_in_band += r->in_band;
+    }
+    s.invalid += r->exact == Verdict::kInvalid || r->replay == Verdict::kInvalid;
+    s.errors += r->exact == Verdict::kError || r->replay == Verdict::kError;
+    s.fatal += r->fatal();
+    s.listed += r->failure() != FailureKind::kNone;
+    if (r->gap) gap.push_back(*r->gap);
+    if (r->exact_min_clearance) exact_clear.push_back(*r->exact_min_clearance);
+    if (r->replay_min_clearance) replay_clear.push_back(*r->replay_min_clearance);
+    nodes.push_back(r->nodes_expanded);
+    plan_s.push_back(r->plan_seconds);
+    scenario_s.push_back(r->plan_seconds + r->check_seconds + r->replay_seconds);
+    groups[r->obstacles].push_back(r);
+  }
+  if (s.done > 0) s.success_rate = static_cast<double>(s.solved) / static_cast<double>(s.done);
+  s.gap = percentiles(gap);
+  s.exact_min_clearance = percentiles(exact_clear);
+  s.replay_min_clearance = percentiles(replay_clear);
+  s.nodes_expanded = percentiles(nodes);
+  s.plan_seconds = percentiles(plan_s);
+  s.scenario_seconds = percentiles(scenario_s);
+  for (const auto& [n, members] : groups) {
+    ObstacleGroup g;
+    g.obstacles = n;
+    std::vector<double> times;
+    for (const ScenarioResult* r : members) {
+      ++g.count;
+      g.solved += r->status == "solved";
+      g.infeasible += r->status == "infeasible";
+      g.failed += r->status == "failed";
+      g.fatal += r->fatal();
+      times.push_back(r->plan_seconds);
+    }
+    g.success_rate = static_cast<double>(g.solved) / static_cast<double>(g.count);
+    g.plan_seconds = percentiles(times);
+    s.by_obstacles.push_back(g);
+  }
+  return s;
+}
+
+std::string summaryText(const RunInfo& info, const Summary& s) {
+  char buf[512];
+  std::string out;
+  std::snprintf(buf, sizeof buf, "%ld of %ld scenarios (shard %s%s) in %.1f s: %.1f%% solved (%ld), %ld infeasible, %ld failed\n",
+                s.done, info.expected, info.shard.c_str(), info.interrupted ? ", interrupted" : "", info.wall_seconds,
+                100.0 * s.success_rate, s.solved, s.infeasible, s.failed);
+  out += buf;
+  std::snprintf(buf, sizeof buf, "%ld collisions (exact %ld, replay %ld), %ld disagreements (%ld in band), %ld invalid, %ld errors\n",
+                s.collisions, s.exact_collisions, s.replay_collisions, s.disagreements, s.disagreements_in_band,
+                s.invalid, s.errors);
+  out += buf;
+  std::snprintf(buf, sizeof buf, "planning time p50 %.1f ms, p90 %.1f ms, p99 %.1f ms, max %.1f ms; optimality gap p50 %.2f%%, p90 %.2f%%\n",
+                s.plan_seconds.p50 * 1e3, s.plan_seconds.p90 * 1e3, s.plan_seconds.p99 * 1e3,
+                s.plan_seconds.max * 1e3, 100 * s.gap.p50, 100 * s.gap.p90);
+  out += buf;
+  return out;
+}
+
+std::string summaryToJson(const RunInfo& info, const Summary& s) {
+  json j;
+  j["format"] = "stplan-stress-summary/1";
+  j["passed"] = s.passed();
+  j["interrupted"] = info.interrupted;
+  j["shard"] = info.shard;
+  j["expected"] = info.expected;
+  j["done"] = s.done;
+  j["solved"] = s.solved;
+  j["infeasible"] = s.infeasible;
+  j["failed"] = s.failed;
+  j["success_rate"] = s.success_rate;
+  j["collisions"] = s.collisions;
+  j["exact_collisions"] = s.exact_collisions;
+  j["replay_collisions"] = s.replay_collisions;
+  j["disagreements"] = s.disagreements;
+  j["disagreements_in_band"] = s.disagreements_in_band;
+  j["invalid"] = s.invalid;
+  j["errors"] = s.errors;
+  j["fatal"] = s.fatal;
+  j["failures_listed"] = s.listed;
+  j["gap"] = toJson(s.gap);
+  j["exact_min_clearance"] = toJson(s.exact_min_clearance);
+  j["replay_min_clearance"] = toJson(s.replay_min_clearance);
+  j["nodes_expanded"] = toJson(s.nodes_expanded);
+  json groups = json::array();
+  for (const ObstacleGroup& g : s.by_obstacles) {
+    groups.push_back({{"obstacles", g.obstacles},
+                      {"count", g.count},
+                      {"solved", g.solved},
+                      {"infeasible", g.infeasible},
+                      {"failed", g.failed},
+                      {"fatal", g.fatal},
+                      {"success_rate", g.success_rate},
+                      {"plan_seconds", toJson(g.plan_seconds)}});
+  }
+  j["by_obstacles"] = groups;
+  j["options"] = optionsToJson(info.options);
+  // Wall-clock figures last, each under a key ending in "_seconds".
+  j["plan_seconds"] = toJson(s.plan_seconds);
+  j["scenario_seconds"] = toJson(s.scenario_seconds);
+  j["wall_seconds"] = info.wall_seconds;
+  return j.dump(2) + "\n";
+}
+
+RunInfo parseRunInfo(const std::string& text, const std::string& where) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw io::InputError(where + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  auto at = [&](const json& obj, const char* key, const std::string& path) -> const json& {
+    if (!obj.is_object() || !obj.contains(key)) throw io::InputError(where + ": " + path + key + ": missing");
+    return obj.at(key);
+  };
+  if (!j.is_object() || !j.contains("format") || j["format"] != "stplan-stress-summary/1") {
+    throw io::InputError(where + ": format: expected \"stplan-stress-summary/1\"");
+  }
+  RunInfo info;
+  try {
+    info.shard = at(j, "shard", "").get<std::string>();
+    info.expected = at(j, "expected", "").get<long>();
+    info.interrupted = at(j, "interrupted", "").get<bool>();
+    const json& o = at(j, "options", "");
+    StressOptions& s = info.options;
+    s.seed = at(o, "seed", "options.").get<std::uint64_t>();
+    s.count = at(o, "count", "options.").get<long>();
+    s.obstacles = at(o, "obstacles", "options.").get<std::vector<int>>();
+    s.field.max_pieces = at(o, "pieces", "options.").get<int>();
+    const std::string shapes = at(o, "shapes", "options.").get<std::string>();
+    s.field.boxes = shapes.find("box") != std::string::npos;
+    s.field.polygons = shapes.find("polygon") != std::string::npos;
+    s.field.speed_ratio = at(o, "speed_ratio", "options.").get<double>();
+    const auto size = at(o, "size", "options.").get<std::vector<double>>();
+    if (size.size() != 2) throw io::InputError(where + ": options.size: expected [min, max]");
+    s.field.min_size = size[0];
+    s.field.max_size = size[1];
+    s.field.workspace = at(o, "workspace", "options.").get<double>();
+    s.field.vmax = at(o, "vmax", "options.").get<double>();
+    s.field.radius = at(o, "radius", "options.").get<double>();
+    s.field.safety_margin = at(o, "safety_margin", "options.").get<double>();
+    s.time_limit_s = at(o, "time_limit_s", "options.").get<double>();
+    s.node_limit = at(o, "node_limit", "options.").get<long>();
+    s.dt = at(o, "dt", "options.").get<double>();
+  } catch (const json::type_error& e) {
+    throw io::InputError(where + ": wrong type of a field (" + std::string(e.what()) + ")");
+  }
+  info.wall_seconds = j.contains("wall_seconds") && j["wall_seconds"].is_number() ? j["wall_seconds"].get<double>() : 0.0;
+  return info;
+}
+
+}  // namespace stplan::stress
