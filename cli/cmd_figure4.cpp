@@ -86,7 +86,9 @@ Action addFigure4Command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
-      "figure4", "Reproduce Figure 4 of the paper: plan, validate, draw the figure and a video");
+      "figure4",
+      "Reproduce Figure 4 of the paper: plan, validate, draw the figure and a video "
+      "(exit 0 all valid, 2 a speed has no plan, 3 a plan failed validation)");
   sub->add_option("-o,--output", args->output, "output folder")->capture_default_str();
   sub->add_option("--scenario", args->scenario, "the Figure 4 scenario")->capture_default_str();
   sub->add_flag("--frames", args->frames, "write the motion as a PNG sequence instead of figure4.mp4");
