@@ -15,6 +15,7 @@ Action addPlanCommand(CLI::App& app) {
     std::optional<double> vmax, final_time;
     double time_limit = 10.0;
     long node_limit = 200000;
+    int exact = 0;
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -35,6 +36,10 @@ Action addPlanCommand(CLI::App& app) {
   sub->add_option("--node-limit", args->node_limit, "cell expansions budget")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--exact", args->exact,
+                  "globally optimal min-time plan with exactly K segments (MILP, Cbc; "
+                  "--time-limit applies; stats exact_proved and mip_gap)")
+      ->check(CLI::PositiveNumber);
   return [args] {
     const planner::Scenario scenario = io::readScenarioFile(args->scenario);
     planner::PlannerOptions options;
@@ -42,6 +47,7 @@ Action addPlanCommand(CLI::App& app) {
     options.final_time = args->final_time;
     options.time_limit_s = args->time_limit;
     options.node_limit = args->node_limit;
+    options.exact_segments = args->exact;
     static const std::map<std::string, planner::ObjectiveType> objectives{
         {"min_time", planner::ObjectiveType::kMinTime},
         {"fixed_time", planner::ObjectiveType::kFixedTime},
@@ -60,6 +66,10 @@ Action addPlanCommand(CLI::App& app) {
     if (plan.status == planner::PlanStatus::kSolved) {
       std::cout << ": arrival " << plan.arrivalTime() << " s, length " << plan.length() << " m, "
                 << plan.trajectory.size() << " waypoints";
+      if (args->exact > 0) {
+        std::cout << (plan.stats.at("exact_proved") > 0.0 ? ", optimal (proved)" : ", not proved optimal")
+                  << ", MIP gap " << plan.stats.at("mip_gap");
+      }
     } else {
       std::cout << ": " << plan.reason;
     }

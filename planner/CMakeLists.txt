@@ -12,6 +12,8 @@ add_library(stplan_planner
   src/sequence_lp.cpp
   src/cell_search.cpp
   src/planner.cpp
+  src/exact_milp.cpp
+  src/lower_bound.cpp
   src/field_generator.cpp
 )
 add_library(stplan::planner ALIAS stplan_planner)

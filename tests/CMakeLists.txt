@@ -51,6 +51,12 @@ stplan_test(test_render_cli
   LIBS stplan_render stplan_planner stplan_io)
 add_dependencies(test_render_cli stplan)
 
+# The certified optimum: plan --exact K (Cbc MILP) and the lower bound (issue 7).
+stplan_test(test_exact
+  SOURCES planner/exact_test.cpp
+  LIBS stplan_planner stplan_io)
+add_dependencies(test_exact stplan)
+
 # stress/: random-field stress runs, shards, merge and report (issue 8).
 stplan_test(test_stress
   SOURCES stress/stress_summary_test.cpp

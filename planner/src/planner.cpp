@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "cell_search.h"
+#include "exact_milp.h"
+#include "lower_bound.h"
 #include "problem.h"
 #include "stplan/planner/checker.h"
 
@@ -74,6 +76,8 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     return out;
   }
 
+  if (options.exact_segments > 0) return internal::planExact(sc, problem, options, t0, std::move(out));
+
   internal::SearchLimits limits;
   limits.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(options.time_limit_s));
@@ -98,9 +102,12 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
       out.stats["first_plan_expansions"] = static_cast<double>(r.first_plan_expansions);
       out.stats["first_plan_value"] = r.first_plan_value;
       if (sc.objective.type == ObjectiveType::kMinTime) {
-        out.stats["lower_bound"] = r.root_bound;
+        // Not r.root_bound: its speed rows are the inner polygon and its goal
+        // time the corner-cut inflation, so it can exceed a feasible arrival.
+        const double lower_bound = internal::arrivalLowerBound(sc);
+        out.stats["lower_bound"] = lower_bound;
         const double arrival = out.arrivalTime();
-        out.stats["optimality_gap"] = arrival > 0.0 ? (arrival - r.root_bound) / arrival : 0.0;
+        out.stats["optimality_gap"] = arrival > 0.0 ? (arrival - lower_bound) / arrival : 0.0;
       }
       break;
     case internal::SearchStatus::kExhausted:

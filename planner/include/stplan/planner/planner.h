@@ -20,6 +20,7 @@ struct PlannerOptions {
   std::optional<double> final_time;        ///< overrides objective.final_time, s
   double time_limit_s = 10.0;              ///< wall-clock budget; then status kFailed
   long node_limit = 200000;                ///< cell expansions; then status kFailed
+  int exact_segments = 0;  ///< > 0: solve the K-segment MILP (--exact K)
   /// Polled during the search; returning true stops it (status kFailed).
   std::function<bool()> should_stop;
 };
@@ -32,7 +33,10 @@ Scenario applyOverrides(const Scenario& scenario, const PlannerOptions& options)
 /// exhausted, kFailed when a limit stopped it) with Plan::reason. Every
 /// kSolved plan passes checkTrajectory() on applyOverrides(scenario, options).
 /// Stats: plan_seconds, nodes_expanded, lps_solved, cells_in_sequence,
-/// horizon, lower_bound (s).
+/// horizon, lower_bound (s; min_time: no valid plan arrives earlier),
+/// optimality_gap. With exact_segments = K > 0 (min_time only) the plan is
+/// the optimum over all K-segment plans by a MILP (Cbc), within time_limit_s;
+/// stats exact_proved, mip_gap, exact_lower_bound (for K segments only).
 Plan plan(const Scenario& scenario, const PlannerOptions& options = {});
 
 }  // namespace stplan::planner
