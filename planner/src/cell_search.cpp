@@ -367,13 +367,24 @@ class Search {
     return rest;
   }
 
+  // Faces a and b of piece j are opposite (anti-parallel, the body between
+  // them): no point is outside by both, so the move has no transition point.
+  bool opposite(int j, int a, int b) const {
+    const SpaceTimeFace& fa = p_.pieces[j].faces[a];
+    const SpaceTimeFace& fb = p_.pieces[j].faces[b];
+    const double na = fa.a.norm(), nb = fb.a.norm();
+    if (fa.a.dot(fb.a) > -(1.0 - 1e-12) * na * nb) return false;
+    // With l = nb / (na + nb), l fa + (1 - l) fb is the constant below.
+    return (nb * fa.b + na * fb.b) / (na + nb) < 0.0;
+  }
+
   // Children: change the face of one piece (see movers()).
   void expand(int id, bool all) {
     for (int j : movers(nodes_[id], all)) {
       const std::uint16_t current = nodes_[id].cell[j];
       const int faces = static_cast<int>(p_.pieces[j].faces.size());
       for (int f = 0; f < faces; ++f) {
-        if (f == current) continue;
+        if (f == current || opposite(j, current, f)) continue;
         Node child;
         child.parent = id;
         child.cell = nodes_[id].cell;
