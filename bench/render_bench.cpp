@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "stplan/render/png.h"
 #include "stplan/render/renderer.h"
 
@@ -75,6 +77,14 @@ std::vector<render::RobotTrack> makeRobots() {
   return robots;
 }
 
+/// CPU time of the whole process (llvmpipe's threads included), ms: less
+/// sensitive than wall-clock time to other programs sharing the cores.
+double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
@@ -106,13 +116,15 @@ int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   // The first frames compile llvmpipe's shaders: warm up before measuring.
   for (int i = 0; i < 3; ++i) renderer.render(scenario, robots, 7.0, {size, size}, style);
-  std::vector<double> frame_ms, png_ms;
+  std::vector<double> frame_ms, cpu_ms, png_ms;
   render::Image last;
   for (int i = 0; i < runs; ++i) {
     const double t = 14.0 * i / runs;
+    const double cpu = processCpuMs();
     const auto a = Clock::now();
     last = renderer.render(scenario, robots, t, {size, size}, style);
     const auto b = Clock::now();
+    cpu_ms.push_back(processCpuMs() - cpu);
     const std::string png = render::encodePng(last);
     const auto c = Clock::now();
     frame_ms.push_back(std::chrono::duration<double, std::milli>(b - a).count());
@@ -124,6 +136,7 @@ int main(int argc, char** argv) {
   std::printf("frame: median %.2f ms, min %.2f ms, max %.2f ms over %d runs -> %.0f frames/s (target: < 20 ms)\n",
               med, *std::min_element(frame_ms.begin(), frame_ms.end()),
               *std::max_element(frame_ms.begin(), frame_ms.end()), runs, 1000.0 / med);
+  std::printf("frame CPU time (all threads): median %.2f ms\n", median(cpu_ms));
   std::printf("png encoding: median %.2f ms\n", median(png_ms));
   return med < 20.0 ? 0 : 1;
 }
