@@ -478,8 +478,9 @@ Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& optio
   model.addCutGenerator(&flow, -1, "FlowCover");
   CbcRounding rounding(model);
   model.addHeuristic(&rounding);
+  // The feasibility pump only when there is no incumbent from the warm start.
   CbcHeuristicFPump pump(model);
-  model.addHeuristic(&pump);
+  if (warm_solution.empty()) model.addHeuristic(&pump);
   model.setUseElapsedTime(true);
   const double budget = std::max(kMinMilpSeconds, options.time_limit_s - seconds());
   model.setMaximumSeconds(budget);
