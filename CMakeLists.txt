@@ -45,6 +45,9 @@ endif()
 if(STPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(STPLAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Installation: the executable, the libraries, their public headers and a
 # CMake package so that another project can find_package(stplan).

@@ -15,3 +15,6 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTPLAN_SANITIZE=ON 
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE no_sanitizer
+
+# Fuzz every libFuzzer target of fuzz/ for 60 s (clang 14, ASan + UBSan).
+bash scripts/fuzz.sh 60

@@ -32,6 +32,30 @@ stplan_test(test_cli
   LIBS stplan_planner stplan_io)
 add_dependencies(test_cli stplan)
 
+# Hardening (issue 6): limits, degenerate geometry, the tolerance band,
+# determinism, and the replay of fuzz findings through the fuzz/ harnesses
+# (each compiled here with its libFuzzer entry point renamed).
+set(STPLAN_FUZZ_HARNESSES fuzz_scenario:stplanFuzzScenario fuzz_plan:stplanFuzzPlan
+    fuzz_check:stplanFuzzCheck fuzz_planner:stplanFuzzPlanner)
+set(STPLAN_HARNESS_SOURCES)
+foreach(pair ${STPLAN_FUZZ_HARNESSES})
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 src)
+  list(GET pair 1 entry)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/fuzz/${src}.cpp PROPERTIES
+    COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=${entry})
+  list(APPEND STPLAN_HARNESS_SOURCES ${PROJECT_SOURCE_DIR}/fuzz/${src}.cpp)
+endforeach()
+stplan_test(test_hardening
+  SOURCES hardening/limits_test.cpp hardening/degenerate_test.cpp hardening/tolerance_test.cpp
+          hardening/determinism_test.cpp hardening/crash_regression_test.cpp hardening/open_findings_test.cpp
+          ${STPLAN_HARNESS_SOURCES}
+  LIBS stplan_planner stplan_io)
+stplan_test(test_hardening_cli
+  SOURCES hardening/determinism_cli_test.cpp hardening/stress_signal_test.cpp
+  LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
+add_dependencies(test_hardening_cli stplan)
+
 # sim/: the Box2D replay (issue 4).
 stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
