@@ -3,10 +3,13 @@
 // with one JSON line per run on request (--jsonl FILE).
 //
 //   planner_bench [--runs N] [--jsonl FILE] [--scenarios DIR]
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -23,6 +26,7 @@ namespace {
 struct Row {
   std::string family;
   std::vector<double> ms;
+  std::vector<double> cpu_ms;  // process CPU time: robust to other load on the machine
   std::vector<double> lps;
   int solved = 0, infeasible = 0, failed = 0, invalid = 0;
 };
@@ -35,7 +39,9 @@ double percentile(std::vector<double> v, double q) {
 }
 
 void run(Row& row, const planner::Scenario& sc, const planner::PlannerOptions& opt, std::ofstream* log) {
+  const std::clock_t c0 = std::clock();
   const planner::Plan p = planner::plan(sc, opt);
+  row.cpu_ms.push_back(1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
   const double ms = p.stats.at("plan_seconds") * 1e3;
   row.ms.push_back(ms);
   row.lps.push_back(p.stats.count("lps_solved") ? p.stats.at("lps_solved") : 0.0);
@@ -56,14 +62,18 @@ void run(Row& row, const planner::Scenario& sc, const planner::PlannerOptions& o
 
 void print(const Row& r) {
   const double n = static_cast<double>(r.ms.size());
-  std::printf("%-22s %5zu %10.3f %10.3f %9.0f %8.1f%% %8.1f%% %7.1f%% %7d\n", r.family.c_str(), r.ms.size(),
-              percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.lps, 0.5), 100.0 * r.solved / n,
+  std::printf("%-22s %5zu %10.3f %10.3f %10.3f %10.3f %9.0f %8.1f%% %8.1f%% %7.1f%% %7d\n", r.family.c_str(),
+              r.ms.size(), percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.cpu_ms, 0.5),
+              percentile(r.cpu_ms, 0.95), percentile(r.lps, 0.5), 100.0 * r.solved / n,
               100.0 * r.infeasible / n, 100.0 * r.failed / n, r.invalid);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As in the stplan executable: keep Clp's freed work areas in the process.
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
   int runs = 50;
   std::string jsonl, scenarios = STPLAN_SOURCE_DIR "/scenarios";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -74,7 +84,8 @@ int main(int argc, char** argv) {
   std::ofstream log;
   if (!jsonl.empty()) log.open(jsonl);
   std::ofstream* logp = jsonl.empty() ? nullptr : &log;
-  std::printf("%-22s %5s %10s %10s %9s %9s %9s %8s %7s\n", "family", "runs", "median_ms", "p95_ms", "lps_med",
+  std::printf("%-22s %5s %10s %10s %10s %10s %9s %9s %9s %8s %7s\n", "family", "runs", "median_ms", "p95_ms",
+              "cpu_med_ms", "cpu_p95_ms", "lps_med",
               "solved", "infeas", "failed", "invalid");
 
   try {
