@@ -118,3 +118,29 @@ TEST(Golden, ThreeDimensionalGapUnderARisingPlug) {
 
 }  // namespace
 }  // namespace stplan::planner
+
+namespace stplan::planner {
+namespace {
+
+TEST(Golden, Figure4EveryObstacleMatters) {
+  // Deleting any one obstacle changes at least one robot's duration: each
+  // forces a detour or a wait.
+  const Scenario full = io::readScenarioFile(test::sourcePath("scenarios/figure4.json"));
+  ASSERT_EQ(full.obstacles.size(), 3u);
+  for (std::size_t drop = 0; drop < full.obstacles.size(); ++drop) {
+    Scenario sc = full;
+    sc.obstacles.erase(sc.obstacles.begin() + static_cast<long>(drop));
+    double largest_change = 0.0;
+    for (const auto& [vmax, duration] : {std::pair{1.5, 4.0}, {1.0, 7.0}, {0.5, 14.0}}) {
+      PlannerOptions o;
+      o.vmax = vmax;
+      const Plan p = plan(sc, o);
+      ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+      largest_change = std::max(largest_change, std::abs(p.arrivalTime() - duration));
+    }
+    EXPECT_GT(largest_change, 0.05) << "without obstacle " << full.obstacles[drop].id;
+  }
+}
+
+}  // namespace
+}  // namespace stplan::planner
