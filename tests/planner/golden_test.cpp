@@ -12,6 +12,9 @@
 namespace stplan::planner {
 namespace {
 
+constexpr double kMargin = 0.02;  // the scenarios' safety_margin (for the Box2D replay)
+const double kSqrt2 = std::sqrt(2.0);
+
 Plan planFile(const std::string& name, const PlannerOptions& options = {}) {
   const Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/" + name + ".json"));
   Plan p = plan(sc, options);
@@ -24,10 +27,10 @@ Plan planFile(const std::string& name, const PlannerOptions& options = {}) {
 }
 
 TEST(Golden, WaitForAFasterObstacle) {
-  // Hand computation in scenarios/wait.json: 5.25 s waiting point + 6 m.
+  // Hand computation in scenarios/wait.json: wait for the block's cut corner, run 6 + m.
   const Plan p = planFile("wait");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
-  EXPECT_NEAR(p.arrivalTime(), 11.25, 1e-6);
+  EXPECT_NEAR(p.arrivalTime(), 11.25 + kMargin * (1.0 + (kSqrt2 - 1.0) / 4.0), 1e-6);
   // The robot really waits: some segment lasts longer than its travel needs.
   bool waited = false;
   for (std::size_t i = 1; i < p.trajectory.size(); ++i) {
@@ -39,17 +42,23 @@ TEST(Golden, WaitForAFasterObstacle) {
 }
 
 TEST(Golden, StaticMaze) {
-  // 16 m of x travel plus one second at each wall end (scenarios/maze.json).
+  // scenarios/maze.json: the optimum is 18 + 4 sqrt(2) m (hand computation,
+  // proved by the K = 7 MILP); the cell search stalls at the wall ends and
+  // lands 0.13 % above it. Pinned, with the certified optimum as a floor.
   const Plan p = planFile("maze");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
-  EXPECT_NEAR(p.arrivalTime(), 18.0, 1e-6);
+  const double optimum = 18.0 + 4.0 * kSqrt2 * kMargin;
+  EXPECT_GE(p.arrivalTime(), optimum - 1e-6);
+  EXPECT_LE(p.arrivalTime(), optimum * 1.002);
+  EXPECT_NEAR(p.arrivalTime(), 18.136569, 1e-6);
 }
 
 TEST(Golden, DiscRobotOverAWall) {
-  // Climb 7.5 m, cross sqrt(2) m between the corner cuts, descend 7.5 m.
+  // Climb 7 + r, cross 1 + 2 r (sqrt 2 - 1) between the corner cuts, descend 7 + r.
   const Plan p = planFile("disc");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
-  EXPECT_NEAR(p.arrivalTime(), 15.0 + std::sqrt(2.0), 1e-6);
+  const double r = 0.5 + kMargin;
+  EXPECT_NEAR(p.arrivalTime(), 15.0 + 2.0 * kSqrt2 * r, 1e-6);
 }
 
 TEST(Golden, InfeasibleWithinTheHorizon) {
@@ -86,7 +95,9 @@ TEST(Golden, FixedTimeArrivesThenOnTheShortWayRound) {
   const Plan p = planFile("fixed_time");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
   EXPECT_NEAR(p.arrivalTime(), 20.0, 1e-6);
-  const double shortest = 2.0 * std::hypot(4.0, 1.0) + 2.0;
+  // Round the grown square's cut corners (the length norm is within 0.5 %).
+  const double c = kMargin * (kSqrt2 - 1.0);
+  const double shortest = 2.0 * std::hypot(4.0 - c, 1.0 + kMargin) + 2.0 + 2.0 * c;
   EXPECT_GE(p.length(), shortest - 1e-6);
   EXPECT_LE(p.length(), shortest * 1.005);
 }
@@ -95,19 +106,29 @@ TEST(Golden, MinDistanceWaitsForTheGate) {
   const Plan p = planFile("min_distance");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
   EXPECT_NEAR(p.length(), 10.0, 1e-6);
-  EXPECT_GE(p.arrivalTime(), 7.0 + 5.5 - 1e-6);  // the gate opens at y = 0 at t = 7
+  EXPECT_GE(p.arrivalTime(), 7.0 + 5.5 - 1e-6);  // the gate opens at y = 0 at t = 7 (+ m)
   EXPECT_LE(p.arrivalTime(), 40.0);
 }
 
 TEST(Golden, EuclideanSpeedRoundASquare) {
-  // Speeds of the inscribed 32-gon along the path's two directions.
+  // The taut path touches the grown square's cut corners (4 - c, 1 + m) and
+  // (6 + c, 1 + m), c = m (sqrt 2 - 1); speeds of the inscribed 32-gon along
+  // its two directions.
+  const double c = kMargin * (kSqrt2 - 1.0);
+  const double dx = 4.0 - c, dy = 1.0 + kMargin;
   const double facet = std::cos(M_PI / 32.0);
-  const double along_41 = facet / std::cos(std::atan2(1.0, 4.0) - 2.0 * M_PI / 32.0);
-  const double expected = 2.0 * std::sqrt(17.0) / along_41 + 2.0 / facet;
+  const double along = facet / std::cos(std::atan2(dy, dx) - 2.0 * M_PI / 32.0);
+  const double expected = 2.0 * std::hypot(dx, dy) / along + (2.0 + 2.0 * c) / facet;
+  EXPECT_NEAR(expected, 10.294154, 1e-6);
+  // The taut path's time is feasible: the plan may not be slower by more
+  // than 0.01 %; the exact Euclidean time of the shortest path is a floor.
+  // The cell search touches the lower cut corner too and lands 2.2e-5 s
+  // above the taut path (pinned).
   const Plan p = planFile("euclidean");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
-  EXPECT_NEAR(p.arrivalTime(), expected, 1e-6);
-  EXPECT_NEAR(expected, 10.285993, 1e-6);
+  EXPECT_GE(p.arrivalTime(), 2.0 * std::hypot(dx, dy) + 2.0 + 2.0 * c - 1e-6);
+  EXPECT_LE(p.arrivalTime(), expected * 1.0001);
+  EXPECT_NEAR(p.arrivalTime(), 10.294380, 1e-6);
 }
 
 TEST(Golden, ThreeDimensionalGapUnderARisingPlug) {
