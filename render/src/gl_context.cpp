@@ -4,6 +4,21 @@
 #include <cstring>
 #include <stdexcept>
 
+#if defined(__SANITIZE_ADDRESS__)  // GCC
+#define STPLAN_RENDER_ASAN 1
+#elif defined(__has_feature)  // Clang
+#if __has_feature(address_sanitizer)
+#define STPLAN_RENDER_ASAN 1
+#endif
+#endif
+#ifdef STPLAN_RENDER_ASAN
+// OSMesa keeps the records of the buffers passed to OSMesaMakeCurrent in a
+// global list that nothing frees (Mesa 22), about 1 KB per process. It lives
+// here, in an object every renderer links, so every program using the
+// renderer gets it; a program of its own suppressions must list this too.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace stplan::render::internal {
 
 GlContext::GlContext(int samples) : dummy_(4 * 4 * 4), requested_samples_(std::max(1, samples)) {
