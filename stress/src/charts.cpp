@@ -28,7 +28,7 @@ std::string format(double v, double step) {
 double niceCeil(double v) {
   if (!(v > 0) || !std::isfinite(v)) return 1;
   const double p = std::pow(10.0, std::floor(std::log10(v)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+  for (double m : {1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0}) {
     if (m * p >= v * (1 - 1e-12)) return m * p;
   }
   return 10 * p;
@@ -144,17 +144,21 @@ void stackedBarChart(ChartPage& page, const render::Box& box, const std::string&
   f.legend(parts);
 }
 
-Histogram histogram(const std::vector<double>& values, int bins) {
+Histogram histogram(const std::vector<double>& values, int bins, double cap) {
   Histogram h;
   if (values.empty()) return h;
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  h.lo = *lo;
-  const int n = *hi > *lo ? std::max(1, bins) : 1;
-  h.bin_width = *hi > *lo ? (*hi - *lo) / n : std::max(1e-6, std::abs(*lo) * 0.1);
+  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  const double lo = *lo_it, hi = cap > lo ? std::min(*hi_it, cap) : *hi_it;  // a cap below every value: none
+  h.lo = lo;
+  const int n = hi > lo ? std::max(1, bins) : 1;
+  h.bin_width = hi > lo ? (hi - lo) / n : std::max(1e-6, std::abs(lo) * 0.1);
   h.counts.assign(n, 0);
   for (double v : values) {
-    const int b = std::clamp(static_cast<int>((v - h.lo) / h.bin_width), 0, n - 1);
-    ++h.counts[b];
+    if (v > hi) {
+      ++h.above;
+      continue;
+    }
+    ++h.counts[std::clamp(static_cast<int>((v - h.lo) / h.bin_width), 0, n - 1)];
   }
   return h;
 }
@@ -179,6 +183,11 @@ void histogramChart(ChartPage& page, const render::Box& box, const std::string& 
   for (const Marker& m : markers) {
     page.line(f.x(m.x), f.plot().y, f.x(m.x), f.plot().y + f.plot().height, 2, m.color);
     legend.emplace_back(m.label, m.color);
+  }
+  if (h.above > 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%ld more above %.3g", h.above, h.lo + h.bin_width * static_cast<double>(h.counts.size()));
+    legend.emplace_back(buf, render::Rgba{200, 200, 200, 255});
   }
   if (!legend.empty()) f.legend(legend);
 }

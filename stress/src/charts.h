@@ -2,6 +2,7 @@
 // round-number ticks and grid lines, and a legend.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,8 @@ struct AxisSpec {
 
 /// About `target` ticks at 1, 2 or 5 times a power of ten within [lo, hi].
 std::vector<Tick> niceTicks(double lo, double hi, int target = 5);
-/// The smallest round number >= v (1, 2, 2.5, 5 times a power of ten), for axis ends.
+/// The smallest round number >= v (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 times a
+/// power of ten), for axis ends.
 double niceCeil(double v);
 
 /// [lo, hi] widened to the round-number ticks around it.
@@ -65,10 +67,13 @@ void stackedBarChart(ChartPage& page, const render::Box& box, const std::string&
 struct Histogram {
   double lo = 0, bin_width = 1;
   std::vector<long> counts;
+  long above = 0;  ///< values beyond the last bin (a long tail cut off)
 };
 
-/// `bins` equal bins from min to max of `values` (one bin when they are equal).
-Histogram histogram(const std::vector<double>& values, int bins);
+/// `bins` equal bins from min to max of `values` (one bin when they are
+/// equal); with `cap`, from min to cap, the rest counted in `above`.
+Histogram histogram(const std::vector<double>& values, int bins,
+                    double cap = std::numeric_limits<double>::infinity());
 
 /// A vertical line marking a value, e.g. the safety margin.
 struct Marker {

@@ -1,5 +1,6 @@
 // summary.png: four charts on one page (report.h).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "charts.h"
@@ -44,7 +45,11 @@ void timeChart(ChartPage& page, const render::Box& box, const Summary& s) {
     lo -= 1;
     hi += 1;
   }
-  internal::lineChart(page, box, title, {lo, hi, "obstacles", {}},
+  // Obstacle counts are whole numbers: ticks on whole numbers only.
+  AxisSpec x{lo, hi, "obstacles", {}};
+  const int step = std::max(1, static_cast<int>(std::ceil((hi - lo) / 10)));
+  for (int n = static_cast<int>(lo); n <= static_cast<int>(hi); n += step) x.ticks.push_back({double(n), std::to_string(n)});
+  internal::lineChart(page, box, title, x,
                       {0, internal::niceCeil(top), "planning time, ms (wall-clock)", {}}, {max, p90, p50});
 }
 
@@ -65,7 +70,8 @@ void gapChart(ChartPage& page, const render::Box& box, const std::vector<Scenari
   const std::string title = "Optimality gap of solved plans";
   std::vector<double> gaps;
   for (const ScenarioResult& r : results) {
-    if (r.gap) gaps.push_back(100.0 * *r.gap);
+    // A plan at the bound comes out a rounding error below it (-1e-16): zero.
+    if (r.gap) gaps.push_back(100.0 * std::max(0.0, *r.gap));
   }
   if (gaps.empty()) return internal::emptyChart(page, box, title, "no solved min-time plan");
   internal::histogramChart(page, box, title, "(arrival - lower bound) / arrival, %", internal::histogram(gaps, 20),
@@ -84,7 +90,15 @@ void clearanceChart(ChartPage& page, const render::Box& box, const RunInfo& info
   if (info.options.field.safety_margin > 0) {
     markers.push_back({info.options.field.safety_margin, "safety margin", kGreen});
   }
-  internal::histogramChart(page, box, title, "clearance, m", internal::histogram(clearances, 20), kBlue, markers);
+  // Most plans pass at the safety margin and a few far from everything: the
+  // tail beyond the 90th percentile is counted, not drawn, so the bins near
+  // the margin and the skin stay readable.
+  std::vector<double> sorted = clearances;
+  std::sort(sorted.begin(), sorted.end());
+  const double p90 = sorted[static_cast<std::size_t>(0.9 * static_cast<double>(sorted.size() - 1))];
+  const double cap = std::max(p90, 4 * std::max(info.options.field.safety_margin, sim::kPolygonSkin));
+  internal::histogramChart(page, box, title, "clearance, m", internal::histogram(clearances, 24, cap), kBlue,
+                           markers);
 }
 
 }  // namespace
