@@ -232,14 +232,23 @@ void drawScene2D(Painter& p, const PixelRect& box, const Scenario& s, const std:
            z.caption_font, kBlack, HAlign::kCenter, VAlign::kBottom);
   }
 
-  // Obstacles may leave the workspace: clip them to the plot, not the robots,
-  // which may sit on its border (the paper's start is a corner).
-  p.clip(f.rect());
   const double until = style.paths_until_s > 0 ? style.paths_until_s : [&] {
     double end = 0;
     for (const RobotTrack& r : robots) end = std::max(end, r.trajectory.empty() ? 0.0 : r.trajectory.back().t);
     return end;
   }();
+  // Snapshots draw the trails below the obstacles: an obstacle now standing
+  // where a robot passed earlier covers that history instead of looking
+  // like a collision. The first robot is drawn last, so it ends up on top.
+  if (!style.paths && style.trails) {
+    for (auto it = robots.rbegin(); it != robots.rend(); ++it) {
+      if (it->trajectory.empty()) continue;
+      drawTrail(p, *it, trailUntil(it->trajectory, t, f), std::max(1.0f, 2.0f * z.scale), z.scale);
+    }
+  }
+  // Obstacles may leave the workspace: clip them to the plot, not the robots,
+  // which may sit on its border (the paper's start is a corner).
+  p.clip(f.rect());
   if (style.paths) {
     drawObstaclePaths(p, s, f, z, until, style.marker_step_s, style);
   } else {
@@ -247,16 +256,8 @@ void drawScene2D(Painter& p, const PixelRect& box, const Scenario& s, const std:
   }
   p.unclip();
   if (style.start_goal) drawStartGoal(p, s, f, z);
-
-  // The first robot is drawn last, so it ends up on top.
-  for (auto it = robots.rbegin(); it != robots.rend(); ++it) {
-    const RobotTrack& r = *it;
-    if (r.trajectory.empty()) continue;
-    if (style.paths) {
-      drawTrajectoryWithMarkers(p, r, f, z, style.marker_step_s);
-      continue;
-    }
-    if (style.trails) drawTrail(p, r, trailUntil(r.trajectory, t, f), std::max(1.0f, 2.0f * z.scale), z.scale);
+  if (style.paths) {
+    for (auto it = robots.rbegin(); it != robots.rend(); ++it) drawTrajectoryWithMarkers(p, *it, f, z, style.marker_step_s);
   }
   if (!style.paths) {
     for (auto it = robots.rbegin(); it != robots.rend(); ++it) {
