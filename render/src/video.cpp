@@ -75,7 +75,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, const V
   // -f mp4 because the temporary name has no .mp4 ending to guess from.
   cmd << shellQuote(ffmpeg) << " -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgba -s "
       << width << "x" << height << " -r " << options.fps << " -i - -c:v libx264 -preset "
-      << shellQuote(options.preset) << " -crf " << options.crf
+      << shellQuote(options.preset) << " -tune " << shellQuote(options.tune) << " -crf " << options.crf
       << " -pix_fmt yuv420p -movflags +faststart -f mp4 " << shellQuote(tmp_path_);
   pipe_ = ::popen(cmd.str().c_str(), "w");
   if (!pipe_) throw std::runtime_error(path + ": cannot start ffmpeg");

@@ -18,6 +18,9 @@ struct VideoOptions {
   int fps = 30;                     ///< frames per second, 1..240
   int crf = 20;                     ///< x264 quality (lower is better, 0..51)
   std::string preset = "veryfast";  ///< x264 speed/size trade-off
+  /// x264 tuning: "stillimage" keeps thin lines and text sharp (the default
+  /// smears a grey line next to the changing time label).
+  std::string tune = "stillimage";
 };
 
 /// Writes an .mp4 (H.264, yuv420p) atomically: ffmpeg writes a temporary
