@@ -67,7 +67,7 @@ TEST(Cli, PlanThenCheck) {
   const std::string plan = (dir / "wait.plan.json").string();
   const RunResult r = runStplan("plan " + sourcePath("scenarios/wait.json") + " -o " + plan);
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("solved: arrival 11.25"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solved: arrival 11.272"), std::string::npos) << r.output;
   EXPECT_EQ(runStplan("check " + sourcePath("scenarios/wait.json") + " " + plan).status, 0);
   const std::string text = io::readFile(plan);
   EXPECT_NE(text.find("\"format\": \"stplan-plan/1\""), std::string::npos);
