@@ -91,7 +91,8 @@ int main(int argc, char** argv) {
   try {
     const planner::Scenario fig = io::readScenarioFile(scenarios + "/figure4.json");
     for (double v : {1.5, 1.0, 0.5}) {
-      Row row{"figure4 v=" + std::to_string(v).substr(0, 3), {}, {}};
+      Row row;
+      row.family = "figure4 v=" + std::to_string(v).substr(0, 3);
       planner::PlannerOptions opt;
       opt.vmax = v;
       for (int i = 0; i < runs; ++i) run(row, fig, opt, logp);
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
     std::printf("(figure4 skipped: %s)\n", e.what());
   }
   for (int n : {5, 10, 20, 50}) {
-    Row row{"field " + std::to_string(n) + " x2 pieces", {}, {}};
+    Row row;
+    row.family = "field " + std::to_string(n) + " x2 pieces";
     for (int i = 0; i < runs; ++i) {
       planner::FieldOptions f;
       f.seed = 1000 + static_cast<std::uint64_t>(i);
