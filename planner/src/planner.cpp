@@ -13,9 +13,11 @@ namespace stplan::planner {
 
 namespace {
 
-// Extra inflation (m) beyond radius + safety_margin that absorbs LP rounding,
-// so that plans keep their margin in the exact checker.
-constexpr double kPlanningSlack = 1e-8;
+// Extra inflation (m) beyond radius + safety_margin. Zero: the LP's rows are
+// met to 1e-10 (the lazy-row tolerance), far inside the checker's band, and
+// any slack would make a start or goal that merely touches an obstacle look
+// covered.
+constexpr double kPlanningSlack = 0.0;
 
 // Drops repeated points and points in the middle of a straight space-time run.
 Trajectory simplify(const std::vector<VecX>& points, int dim) {

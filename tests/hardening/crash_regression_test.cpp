@@ -75,11 +75,5 @@ TEST(CrashRegression, SeedCorporaPassTheHarnesses) {
   EXPECT_GE(replay(test::sourcePath("fuzz/corpus")), 20u);
 }
 
-// Open findings in planner/io (owned by others; see the issue 6 note).
-// Enable once fixed and move the inputs to tests/data/crashes/<target>/.
-TEST(CrashRegression, DISABLED_OpenFindings) {
-  EXPECT_GT(replay(test::sourcePath("tests/data/crashes/open")), 0u);
-}
-
 }  // namespace
 }  // namespace stplan

@@ -48,14 +48,14 @@ TEST(Degenerate, ObstacleTouchingTheStartOrGoalAtTimeZeroIsNoCollision) {
   }
 }
 
-// BUG (planner/src/problem.cpp, buildProblem): the planner inflates the
+// Fixed bug (planner/src/problem.cpp, buildProblem): the planner inflates the
 // obstacles by radius + safety_margin + 1e-8 (kPlanningSlack), so a start or
 // goal that touches an obstacle with radius = safety_margin = 0 is "within
 // radius + safety_margin" and the planner answers `infeasible` ("the start
 // lies within radius + safety_margin of obstacle T at robot.start_time",
 // "the goal lies within ... for ever"), although the straight line, which
 // the exact checker accepts (test above), is a plan. Expected: solved, 10 s.
-TEST(Degenerate, DISABLED_PlannerSolvesWhenAnObstacleTouchesTheStartOrGoal) {
+TEST(Degenerate, PlannerSolvesWhenAnObstacleTouchesTheStartOrGoal) {
   for (const char* obstacles : {kTouchingStart, kTouchingGoal}) {
     const Plan p = solvedAndValid(io::parseScenario(scenario2d(obstacles)));
     EXPECT_NEAR(p.arrivalTime(), 10.0, 1e-6) << p.reason;

@@ -29,11 +29,11 @@ std::string refusal(const std::string& text) {
   return "";
 }
 
-// BUG (scenario_reader.cpp, speed_norm): a numeric speed_norm is read with
+// Fixed bug (scenario_reader.cpp, speed_norm): a numeric speed_norm is read with
 // get<int>(), so 2.5 is silently taken as "2" (Euclidean), and 1e300 is a
 // float-to-int overflow (undefined behaviour; UBSan aborts in the fuzz
 // build: tests/data/crashes/open/fuzz_scenario/speed_norm_1e300.json).
-TEST(OpenFindings, DISABLED_NumericSpeedNormMustBeExactly2) {
+TEST(OpenFindings, NumericSpeedNormMustBeExactly2) {
   EXPECT_NO_THROW(parseScenario(withRobot(R"(, "speed_norm": 2)")));
   for (const char* bad : {"2.5", "1e300", "-1e300", "2.0000001"}) {
     const std::string why = refusal(withRobot(std::string(R"(, "speed_norm": )") + bad));
@@ -41,23 +41,23 @@ TEST(OpenFindings, DISABLED_NumericSpeedNormMustBeExactly2) {
   }
 }
 
-// BUG (scenario_reader.cpp, readShape): a box whose polygon is degenerate
+// Fixed bug (scenario_reader.cpp, readShape): a box whose polygon is degenerate
 // after rounding (half extents tiny next to the centre) is refused as
 // "obstacles[0].shape.vertices: missing" - a key boxes do not have.
-TEST(OpenFindings, DISABLED_DegenerateBoxErrorNamesTheBox) {
+TEST(OpenFindings, DegenerateBoxErrorNamesTheBox) {
   const std::string why = refusal(test::scenario2d(
       R"([{"shape": {"type": "box", "center": [1e20, 0], "half_extents": [1, 1]}}])"));
   EXPECT_NE(why.find("obstacles[0].shape"), std::string::npos) << why;
   EXPECT_EQ(why.find("vertices"), std::string::npos) << why;
 }
 
-// BUG (reader/checker): finite velocities and durations whose product
+// Fixed bug (reader/checker): finite velocities and durations whose product
 // overflows (1e300 m/s for 1e300 s) are accepted, and the obstacle's offset
 // becomes inf/NaN: the checker then reports a collision of depth inf at
 // t = 5e248 s for a robot that never comes near it, and the planner calls
 // the scenario infeasible. Either the reader refuses such motion (an offset
 // that is not finite) or the checker judges it right; it must not lie.
-TEST(OpenFindings, DISABLED_OverflowingMotionIsRefusedOrJudgedRight) {
+TEST(OpenFindings, OverflowingMotionIsRefusedOrJudgedRight) {
   const std::string text = test::scenario2d(R"([{"shape": {"type": "box", "center": [15, 15], "half_extents": [1, 1]},
       "motion": [{"duration": 1e300, "velocity": [1e300, 1e300]}, {"velocity": [-1e300, 0]}]}])");
   planner::Scenario sc;
@@ -71,13 +71,13 @@ TEST(OpenFindings, DISABLED_OverflowingMotionIsRefusedOrJudgedRight) {
   EXPECT_TRUE(r.valid) << (r.problems.empty() ? "" : r.problems[0]);
 }
 
-// BUG (json_reader.cpp, parseJson): the element limits are checked after
+// Fixed bug (json_reader.cpp, parseJson): the element limits are checked after
 // the whole document is built, so a file just under the 64 MiB limit made
 // of empty rows ("[[],[],...]", 22 million) peaks at about 1.6 GB of memory
 // and takes about 100 s before "trajectory: must have at most 1000000
 // entries" (measured with `stplan check`). Promised: a clear error, never an
 // out-of-memory kill. Here: the refusal must come within 1 GiB of address space.
-TEST(OpenFindings, DISABLED_HugeArrayIsRefusedWithinBoundedMemory) {
+TEST(OpenFindings, HugeArrayIsRefusedWithinBoundedMemory) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "ASan reserves address space; RLIMIT_AS cannot be used";
 #endif

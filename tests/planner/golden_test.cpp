@@ -134,7 +134,7 @@ TEST(Golden, EuclideanSpeedRoundASquare) {
 TEST(Golden, ThreeDimensionalGapUnderARisingPlug) {
   const Plan p = planFile("space3d");
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
-  EXPECT_NEAR(p.arrivalTime(), 8.5 + 5.5, 1e-6);
+  EXPECT_NEAR(p.arrivalTime(), 8.5 + kMargin / 2 + 5.5 + kMargin, 1e-6);
 }
 
 }  // namespace

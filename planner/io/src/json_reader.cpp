@@ -64,9 +64,10 @@ std::string dumpCompact(const ordered_json& value) {
 }
 
 json parseJson(const std::string& text, const std::string& what) {
-  // Depth is checked by a cheap scan first so that a deeply nested document
-  // never reaches the recursive parser.
+  // Depth and size are checked by a cheap scan first so that a deeply nested
+  // or huge document never reaches the recursive, allocating parser.
   int depth = 0, worst = 0;
+  std::size_t values = 1;
   bool in_string = false, escaped = false;
   for (char c : text) {
     if (in_string) {
@@ -76,8 +77,14 @@ json parseJson(const std::string& text, const std::string& what) {
       continue;
     }
     if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') worst = std::max(worst, ++depth);
+    else if (c == '[' || c == '{') worst = std::max(worst, ++depth), ++values;
     else if (c == ']' || c == '}') --depth;
+    else if (c == ',') ++values;
+  }
+  // Every value but the first follows a comma or opens a container: a bound
+  // on the values the parser would build, checked before it builds any.
+  if (values > Limits::kMaxValues) {
+    throw InputError(what + ": more than " + std::to_string(Limits::kMaxValues) + " JSON values");
   }
   if (worst > Limits::kMaxDepth) {
     throw InputError(what + ": nested deeper than " + std::to_string(Limits::kMaxDepth) + " levels");

@@ -50,7 +50,10 @@ ConvexPolytope readShape(const Node& n, int dim, ShapeKind& kind) {
       return type == "polygon" ? ConvexPolytope::polygon(vertices) : ConvexPolytope::hull(vertices);
     }
   } catch (const GeometryError& e) {
-    n.at("vertices").fail(std::string(e.what()).substr(std::string(e.what()).find(':') + 2));
+    // A box can only be degenerate through rounding (tiny extents far out).
+    const std::string why = std::string(e.what()).substr(std::string(e.what()).find(':') + 2);
+    if (n.has("vertices")) n.at("vertices").fail(why);
+    n.fail("box is degenerate in floating point (" + why + "): half_extents too small for its center");
   }
   n.at("type").fail("must be \"box\", \"polygon\" or \"polytope\", not \"" + type + "\"");
 }
@@ -69,6 +72,15 @@ std::vector<MotionPiece> readMotion(const Node& n, int dim) {
       p.failAt("duration", "missing (only the last piece may last for ever)");
     }
     pieces.push_back(piece);
+  }
+  // Every position the obstacle reaches must be a finite number.
+  VecX offset = VecX::Zero(dim);
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (!std::isfinite(pieces[k].duration)) break;
+    offset += pieces[k].velocity * pieces[k].duration;
+    if (!offset.allFinite() || offset.cwiseAbs().maxCoeff() > 1e15) {
+      n.at(k).fail("the obstacle moves out of range (offset beyond 1e15 m)");
+    }
   }
   return pieces;
 }
@@ -112,10 +124,11 @@ Scenario parseScenario(const std::string& text) {
   robot.vmax = positive(rb.at("vmax"));
   if (rb.has("speed_norm")) {
     const Node sn = rb.at("speed_norm");
-    const std::string s = sn.value().is_number() ? std::to_string(sn.value().get<int>()) : sn.string();
-    if (s == "inf") robot.speed_norm = SpeedNorm::kInf;
-    else if (s == "2") robot.speed_norm = SpeedNorm::kTwo;
-    else sn.fail("must be \"inf\" or \"2\", not \"" + s + "\"");
+    // The number 2 is taken for "2"; any other number is refused (not rounded).
+    const bool two = sn.value().is_number() ? sn.number() == 2.0 : sn.string() == "2";
+    if (two) robot.speed_norm = SpeedNorm::kTwo;
+    else if (sn.value().is_string() && sn.string() == "inf") robot.speed_norm = SpeedNorm::kInf;
+    else sn.fail("must be \"inf\" or \"2\", not " + sn.value().dump());
   }
   if (rb.has("radius")) {
     robot.radius = rb.at("radius").number();

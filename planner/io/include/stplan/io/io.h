@@ -26,6 +26,7 @@ struct Limits {
   static constexpr std::size_t kMaxVertices = 256;    ///< per polygon/polytope
   static constexpr std::size_t kMaxRows = 1000000;    ///< trajectory rows
   static constexpr int kMaxDepth = 32;                ///< JSON nesting
+  static constexpr std::size_t kMaxValues = 6000000;  ///< JSON values in one file (bounds memory)
 };
 
 planner::Scenario parseScenario(const std::string& json_text);
