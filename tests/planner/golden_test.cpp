@@ -15,8 +15,13 @@ namespace {
 constexpr double kMargin = 0.02;  // the scenarios' safety_margin (for the Box2D replay)
 const double kSqrt2 = std::sqrt(2.0);
 
-Plan planFile(const std::string& name, const PlannerOptions& options = {}) {
+// Tests judge results, not speed (bench/ does that): a generous wall-clock
+// limit keeps them independent of machine load and sanitizers.
+constexpr double kTestTimeLimit = 600.0;
+
+Plan planFile(const std::string& name, PlannerOptions options = {}) {
   const Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/" + name + ".json"));
+  options.time_limit_s = kTestTimeLimit;
   Plan p = plan(sc, options);
   if (p.status == PlanStatus::kSolved) {
     const CheckReport r = checkTrajectory(applyOverrides(sc, options), p.trajectory);
@@ -68,7 +73,9 @@ TEST(Golden, InfeasibleWithinTheHorizon) {
   // With a longer horizon the wall moves away at t = 25 and the robot gets through.
   Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/infeasible.json"));
   sc.horizon = 40.0;
-  const Plan later = plan(sc);
+  PlannerOptions o;
+  o.time_limit_s = kTestTimeLimit;
+  const Plan later = plan(sc, o);
   ASSERT_EQ(later.status, PlanStatus::kSolved) << later.reason;
   EXPECT_TRUE(checkTrajectory(sc, later.trajectory).valid);
   EXPECT_GT(later.arrivalTime(), 25.0);
@@ -155,6 +162,7 @@ TEST(Golden, Figure4EveryObstacleMatters) {
     for (const auto& [vmax, duration] : {std::pair{1.5, 4.0}, {1.0, 7.0}, {0.5, 14.0}}) {
       PlannerOptions o;
       o.vmax = vmax;
+      o.time_limit_s = kTestTimeLimit;
       const Plan p = plan(sc, o);
       ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
       largest_change = std::max(largest_change, std::abs(p.arrivalTime() - duration));

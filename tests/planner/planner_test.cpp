@@ -147,7 +147,7 @@ TEST(Planner, RandomFieldsPlansAreValid) {
     f.safety_margin = seed % 5 == 0 ? 0.05 : 0.0;
     const Scenario sc = generateField(f);
     PlannerOptions o;
-    o.time_limit_s = 20.0;
+    o.time_limit_s = 600.0;  // results, not speed: independent of load and sanitizers
     const Plan p = plan(sc, o);
     EXPECT_NE(p.status, PlanStatus::kFailed) << sc.name << ": " << p.reason;
     if (p.status != PlanStatus::kSolved) continue;
