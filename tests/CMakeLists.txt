@@ -6,13 +6,20 @@ set(STPLAN_TEST_DEFS
   STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   STPLAN_BINARY="$<TARGET_FILE:stplan>")
 
+# LABELS: CTest labels for every test of the executable (no_sanitizer: left
+# out of the sanitizer pass, for tests whose outcome depends on wall-clock
+# solver limits).
 function(stplan_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${STPLAN_TEST_DEFS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 stplan_test(test_geometry
@@ -78,7 +85,8 @@ add_dependencies(test_render_cli stplan)
 # The certified optimum: plan --exact K (Cbc MILP) and the lower bound (issue 7).
 stplan_test(test_exact
   SOURCES planner/exact_test.cpp
-  LIBS stplan_planner stplan_io)
+  LIBS stplan_planner stplan_io
+  LABELS no_sanitizer)
 add_dependencies(test_exact stplan)
 
 # stress/: random-field stress runs, shards, merge and report (issue 8).
