@@ -4,7 +4,7 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer and runs the same tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh  # apt-get install of the missing Debian packages
 jobs=$(nproc 2>/dev/null || echo 2)
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
