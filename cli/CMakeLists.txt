@@ -8,6 +8,7 @@ add_executable(stplan
   cmd_generate.cpp
   cmd_render.cpp
   cmd_figure4.cpp
+  stop_signals.cpp  # SIGINT/SIGTERM as an orderly stop (figure4, run, stress)
 )
 target_link_libraries(stplan PRIVATE stplan_planner stplan_io CLI11::CLI11)
 target_compile_definitions(stplan PRIVATE STPLAN_VERSION="${PROJECT_VERSION}")

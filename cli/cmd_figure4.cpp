@@ -2,6 +2,8 @@
 // Plans scenarios/figure4.json for robot speeds 1.5, 1.0 and 0.5 m/s,
 // validates each plan with the exact checker and the Box2D replay, and draws
 // Figure 4 of Shih, Lee & Gruver (1990) with a video of the motion.
+// SIGINT/SIGTERM stop it between units of work (exit 130/143); the files
+// written by then are complete.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "stop_signals.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
 #include "stplan/planner/planner.h"
@@ -105,22 +108,29 @@ Action addFigure4Command(CLI::App& app) {
     const planner::Scenario scenario = io::readScenarioFile(args->scenario);
     if (scenario.dim() != 2) throw io::InputError(args->scenario + ": Figure 4 is a 2D scenario");
 
+    StopSignals signals;
     std::vector<Run> runs;
     for (auto [vmax, paper] : {std::pair{1.5, 4.0}, {1.0, 7.0}, {0.5, 14.0}}) {
+      if (stopRequested()) break;
       Run r;
       r.vmax = vmax;
       r.paper_duration_s = paper;
       planner::PlannerOptions options;
       options.vmax = vmax;
       options.time_limit_s = 2.5;  // three plans and the drawing fit in the 10 s budget
+      options.should_stop = stopRequested;
       r.plan = planner::plan(scenario, options);
       r.effective = planner::applyOverrides(scenario, options);
       if (r.plan.status == planner::PlanStatus::kSolved) {
         r.check = planner::checkTrajectory(r.effective, r.plan.trajectory);
-        r.replay = sim::replayTrajectory(r.effective, r.plan.trajectory);
+        sim::ReplayOptions replay;
+        replay.should_stop = stopRequested;
+        r.replay = sim::replayTrajectory(r.effective, r.plan.trajectory, replay);
       }
       runs.push_back(std::move(r));
     }
+    // A plan or replay cut short by the stop is no result: write nothing.
+    if (stopRequested()) return reportStop("figure4", "no files written (it was still planning)");
 
     const auto planned = std::chrono::steady_clock::now();
     const std::filesystem::path dir(args->output);
@@ -142,6 +152,7 @@ Action addFigure4Command(CLI::App& app) {
     options.panel_px = args->panel_px;
     options.notes = captionNotes(runs);
     const render::Figure4Images images = render::renderFigure4(renderer, scenario, tracks, options);
+    if (stopRequested()) return reportStop("figure4", "wrote the plans and reports, not the figure");
     for (std::size_t i = 0; i < images.panels.size(); ++i) {
       render::writePng((dir / ("panel_" + images.panel_names[i] + ".png")).string(), images.panels[i]);
     }
@@ -152,12 +163,22 @@ Action addFigure4Command(CLI::App& app) {
     const std::string video_path = video ? (dir / "figure4.mp4").string() : "";
     const std::string frames_dir = video ? "" : (dir / "frames").string();
     const double end = std::max(render::motionEndTime(tracks), 1.0);
-    const int n = render::writeMotion(
-        render::frameTimes(end, args->fps),
-        [&](double t) {
-          return render::renderMotionFrame(renderer, scenario, tracks, t, {args->video_px, args->video_px});
-        },
-        video_path, frames_dir, {.fps = args->fps});
+    int n = 0;
+    try {
+      n = render::writeMotion(
+          render::frameTimes(end, args->fps),
+          [&](double t) {
+            return render::renderMotionFrame(renderer, scenario, tracks, t, {args->video_px, args->video_px});
+          },
+          video_path, frames_dir, {.fps = args->fps}, stopRequested);
+    } catch (const std::exception&) {
+      // A Ctrl-C reaches ffmpeg too, which then refuses frames: that is the stop.
+      if (!stopRequested()) throw;
+    }
+    if (stopRequested()) {
+      const std::string motion = video ? ", not figure4.mp4" : " and " + std::to_string(n) + " motion frames";
+      return reportStop("figure4", "wrote the plans, reports and figure" + motion);
+    }
 
     printTable(runs);
     std::cout << "\nwrote " << (dir / "figure4.png").string() << ", panel_a.png ... panel_"
@@ -174,6 +195,7 @@ Action addFigure4Command(CLI::App& app) {
     std::cout << "done in " << seconds(start, now) << " (planning and validation " << seconds(start, planned)
               << ", figure " << seconds(planned, drawn) << ", motion " << seconds(drawn, now) << ")\n";
 
+    if (stopRequested()) return reportStop("figure4", "every file was written");
     bool solved = true, valid = true;
     for (const Run& r : runs) {
       solved = solved && r.plan.status == planner::PlanStatus::kSolved;

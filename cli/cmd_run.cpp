@@ -1,6 +1,8 @@
 // stplan run SCENARIO... [--junit FILE] [-o DIR]: for each scenario plan,
 // check exactly and replay in Box2D; one JUnit test case per scenario (the
 // CI mode). Exit 0 when every scenario passes, 3 when any fails.
+// SIGINT/SIGTERM stop it between scenarios or inside a plan or replay
+// (exit 130/143); the files written by then are complete.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "stop_signals.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
 #include "stplan/planner/planner.h"
@@ -56,7 +59,8 @@ Outcome runOne(const std::string& stem, const planner::Scenario& sc, const plann
   const auto t0 = std::chrono::steady_clock::now();
   const planner::Plan plan = planner::plan(sc, popt);
   auto write = [&](const std::string& suffix, const std::string& text) {
-    if (!dir.empty()) io::writeFileAtomic((dir / (stem + suffix)).string(), text);
+    // A plan or replay cut short by a stop is no result: not written.
+    if (!dir.empty() && !stopRequested()) io::writeFileAtomic((dir / (stem + suffix)).string(), text);
   };
   write(".plan.json", io::planToJson(plan));
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -142,13 +146,23 @@ Action addRunCommand(CLI::App& app) {
     popt.time_limit_s = args->time_limit;
     sim::ReplayOptions ropt;
     ropt.dt = args->dt;
+    StopSignals signals;
+    popt.should_stop = stopRequested;
+    ropt.should_stop = stopRequested;
     std::vector<sim::JUnitCase> cases;
     int failures = 0;
     for (const auto& [stem, sc] : scenarios) {
+      if (stopRequested()) break;
       const Outcome o = runOne(stem, sc, popt, ropt, args->output);
+      if (stopRequested()) break;  // its outcome is the stop's, not the scenario's
       std::cout << stem << ": " << o.summary << "\n";
       failures += o.test_case.failed ? 1 : 0;
       cases.push_back(o.test_case);
+    }
+    if (stopRequested()) {
+      // No JUnit report: one without the unfinished scenarios would read as a smaller, passing run.
+      return reportStop("run", std::to_string(cases.size()) + " of " + std::to_string(scenarios.size()) +
+                                   " scenarios finished, no JUnit report written");
     }
     if (!args->junit.empty()) io::writeFileAtomic(args->junit, sim::junitXml("stplan run", cases));
     std::cout << cases.size() - failures << " of " << cases.size() << " scenarios passed\n";

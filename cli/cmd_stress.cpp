@@ -5,58 +5,18 @@
 // SIGINT/SIGTERM the finished part is kept and summarised (exit 130/143).
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "stop_signals.h"
 #include "stplan/io/io.h"
 #include "stplan/stress/options.h"
 #include "stplan/stress/progress.h"
 #include "stplan/stress/runner.h"
 
 namespace stplan::cli {
-
-namespace {
-
-// Written by the signal handler: a lock-free atomic and a sig_atomic_t are
-// the only objects a handler may touch.
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void onStopSignal(int sig) {
-  g_signal = sig;
-  g_stop.store(true);
-}
-
-/// Installs the stop handler for SIGINT and SIGTERM while alive. SA_RESETHAND:
-/// a second Ctrl-C falls back to the default action and ends the process
-/// at once, for when the orderly stop is not wanted.
-class StopSignals {
- public:
-  StopSignals() {
-    struct sigaction sa {};
-    sa.sa_handler = onStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {}, old_term_ {};
-};
-
-}  // namespace
 
 Action addStressCommand(CLI::App& app) {
   struct Args {
@@ -116,13 +76,11 @@ Action addStressCommand(CLI::App& app) {
     stress::RunnerOptions runner;
     runner.jobs = args->jobs;
     runner.render_png = !args->no_png;
-    runner.stop = &g_stop;
+    runner.stop = stopFlag();
     runner.progress = [&progress](long done, long total, long fatal, bool last) {
       if (last) progress.finish(done, total, fatal);
       else progress.update(done, total, fatal);
     };
-    g_stop = false;
-    g_signal = 0;
     stress::RunOutcome out;
     {
       StopSignals signals;
@@ -130,10 +88,7 @@ Action addStressCommand(CLI::App& app) {
     }
     std::cout << stress::summaryText(out.info, out.summary) << "wrote " << args->output
               << "/ (results.jsonl, summary.json, report.html; " << out.summary.listed << " listed under failures/)\n";
-    if (g_signal != 0) {
-      std::cerr << "stplan stress: stopped by signal " << g_signal << "; the summary covers the finished scenarios\n";
-      return 128 + static_cast<int>(g_signal);
-    }
+    if (stopRequested()) return reportStop("stress", "the summary covers the finished scenarios");
     return out.summary.passed() ? kExitOk : kExitInvalid;
   };
 }

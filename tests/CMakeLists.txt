@@ -59,7 +59,7 @@ stplan_test(test_hardening
           ${STPLAN_HARNESS_SOURCES}
   LIBS stplan_planner stplan_io)
 stplan_test(test_hardening_cli
-  SOURCES hardening/determinism_cli_test.cpp hardening/stress_signal_test.cpp
+  SOURCES hardening/determinism_cli_test.cpp hardening/stress_signal_test.cpp hardening/command_signal_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_hardening_cli stplan)
 

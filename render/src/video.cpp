@@ -131,10 +131,12 @@ void VideoWriter::finish() {
 }
 
 int writeMotion(const std::vector<double>& times, const FrameSource& source, const std::string& video_path,
-                const std::string& frames_dir, const VideoOptions& options) {
+                const std::string& frames_dir, const VideoOptions& options,
+                const std::function<bool()>& should_stop) {
   std::unique_ptr<VideoWriter> video;
   int n = 0;
   for (double t : times) {
+    if (should_stop && should_stop()) return n;  // ~VideoWriter removes the unfinished video
     const Image frame = source(t);
     if (!video_path.empty()) {
       // Opened at the first frame, whose size the video takes.

@@ -184,6 +184,11 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
   VecX robot_prev;
   StepView view;
   while (!clock.done()) {
+    if (opt.should_stop && r.steps % 256 == 0 && opt.should_stop()) {
+      r.stopped = true;
+      r.problems.push_back("replay stopped at t = " + num(t_prev) + " s, before its end");
+      return r;
+    }
     const double t = clock.next();
     const bool first = r.steps == 0;
     robot.advanceTo(t_prev);

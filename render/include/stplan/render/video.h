@@ -57,7 +57,11 @@ using FrameSource = std::function<Image(double t_s)>;
 /// Renders a frame per time and streams them to `video_path` (when not
 /// empty) and writes them as frame_00000.png, frame_00001.png, ... into
 /// `frames_dir` (when not empty). Returns the number of frames.
+/// `should_stop`, when set, is polled before each frame; returning true ends
+/// the motion there: the frames written so far stay, the unfinished video is
+/// discarded (no file under video_path).
 int writeMotion(const std::vector<double>& times, const FrameSource& source, const std::string& video_path,
-                const std::string& frames_dir, const VideoOptions& options = {});
+                const std::string& frames_dir, const VideoOptions& options = {},
+                const std::function<bool()>& should_stop = {});
 
 }  // namespace stplan::render

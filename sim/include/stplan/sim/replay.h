@@ -40,6 +40,9 @@ struct ReplayOptions {
   /// its exact pose, before it could. The contact events are the same as
   /// with every obstacle in the world at every step; off for tests of that.
   bool cull = true;
+  /// Polled every few hundred steps; returning true ends the replay early
+  /// with ReplayReport::stopped (e.g. a Ctrl-C in the CLI).
+  std::function<bool()> should_stop;
 };
 
 enum class ContactSource {
@@ -103,6 +106,9 @@ struct ReplayReport {
   long distance_queries = 0;     ///< b2Distance calls
   long sweeps = 0;               ///< step intervals given the swept test
   long sweep_contacts = 0;       ///< contacts only the swept test saw
+  /// options.should_stop ended the replay before t_end: not a verdict, and
+  /// never valid.
+  bool stopped = false;
 };
 
 /// Exact-to-rounding poses at one step, for observers (tests).
