@@ -62,7 +62,8 @@ Stopped stopStress(const fs::path& dir, int sig, std::size_t lines) {
   ::kill(pid, sig);
   int raw = 0;
   ::waitpid(pid, &raw, 0);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), slurp(err)};
+  // Death by the signal itself (no handling) is -signal, never 128 + signal.
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw), slurp(err)};
 }
 
 void expectOnlyCompleteFiles(const fs::path& out) {
