@@ -1,8 +1,15 @@
 // Planner benchmark: prints, per scenario family, the median and p95
-// planning time, LPs solved and the share solved / infeasible / failed,
-// with one JSON line per run on request (--jsonl FILE).
+// planning time, LPs solved, the median optimality gap (to the lower bound)
+// and the share solved / infeasible / failed, with one JSON line per run on
+// request (--jsonl FILE).
 //
-//   planner_bench [--runs N] [--jsonl FILE] [--scenarios DIR]
+//   planner_bench [--runs N] [--suite paper|scaling|all] [--max-obstacles N]
+//                 [--jsonl FILE] [--scenarios DIR]
+//
+// paper (issue 3): figure4 at the three speeds and 10 m fields of 5-50
+// moving squares with 2 pieces. scaling (issue 7): 20 m fields of 10-200
+// squares and convex polygons, 1-4 pieces, obstacles up to twice the robot's
+// speed.
 #include <malloc.h>
 
 #include <algorithm>
@@ -28,6 +35,7 @@ struct Row {
   std::vector<double> ms;
   std::vector<double> cpu_ms;  // process CPU time: robust to other load on the machine
   std::vector<double> lps;
+  std::vector<double> gaps;  // solved plans only
   int solved = 0, infeasible = 0, failed = 0, invalid = 0;
 };
 
@@ -47,6 +55,7 @@ void run(Row& row, const planner::Scenario& sc, const planner::PlannerOptions& o
   row.lps.push_back(p.stats.count("lps_solved") ? p.stats.at("lps_solved") : 0.0);
   if (p.status == planner::PlanStatus::kSolved) {
     ++row.solved;
+    if (p.stats.count("optimality_gap")) row.gaps.push_back(p.stats.at("optimality_gap"));
     if (!planner::checkTrajectory(planner::applyOverrides(sc, opt), p.trajectory).valid) ++row.invalid;
   } else if (p.status == planner::PlanStatus::kInfeasible) {
     ++row.infeasible;
@@ -62,9 +71,10 @@ void run(Row& row, const planner::Scenario& sc, const planner::PlannerOptions& o
 
 void print(const Row& r) {
   const double n = static_cast<double>(r.ms.size());
-  std::printf("%-22s %5zu %10.3f %10.3f %10.3f %10.3f %9.0f %8.1f%% %8.1f%% %7.1f%% %7d\n", r.family.c_str(),
-              r.ms.size(), percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.cpu_ms, 0.5),
-              percentile(r.cpu_ms, 0.95), percentile(r.lps, 0.5), 100.0 * r.solved / n,
+  std::printf("%-24s %5zu %10.3f %10.3f %10.3f %10.3f %9.0f %7.1f%% %8.1f%% %8.1f%% %7.1f%% %7d\n",
+              r.family.c_str(), r.ms.size(), percentile(r.ms, 0.5), percentile(r.ms, 0.95),
+              percentile(r.cpu_ms, 0.5), percentile(r.cpu_ms, 0.95), percentile(r.lps, 0.5),
+              100.0 * percentile(r.gaps, 0.5), 100.0 * r.solved / n,
               100.0 * r.infeasible / n, 100.0 * r.failed / n, r.invalid);
 }
 
@@ -74,21 +84,24 @@ int main(int argc, char** argv) {
   // As in the stplan executable: keep Clp's freed work areas in the process.
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
-  int runs = 50;
-  std::string jsonl, scenarios = STPLAN_SOURCE_DIR "/scenarios";
+  int runs = 50, max_obstacles = 1 << 30;
+  std::string jsonl, suite = "all", scenarios = STPLAN_SOURCE_DIR "/scenarios";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--suite")) suite = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--max-obstacles")) max_obstacles = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--jsonl")) jsonl = argv[i + 1];
     else if (!std::strcmp(argv[i], "--scenarios")) scenarios = argv[i + 1];
   }
   std::ofstream log;
   if (!jsonl.empty()) log.open(jsonl);
   std::ofstream* logp = jsonl.empty() ? nullptr : &log;
-  std::printf("%-22s %5s %10s %10s %10s %10s %9s %9s %9s %8s %7s\n", "family", "runs", "median_ms", "p95_ms",
-              "cpu_med_ms", "cpu_p95_ms", "lps_med",
-              "solved", "infeas", "failed", "invalid");
+  std::printf("%-24s %5s %10s %10s %10s %10s %9s %8s %9s %9s %8s %7s\n", "family", "runs", "median_ms",
+              "p95_ms", "cpu_med_ms", "cpu_p95_ms", "lps_med", "gap_med", "solved", "infeas", "failed",
+              "invalid");
+  const bool paper = suite == "all" || suite == "paper", scaling = suite == "all" || suite == "scaling";
 
-  try {
+  if (paper) try {
     const planner::Scenario fig = io::readScenarioFile(scenarios + "/figure4.json");
     for (double v : {1.5, 1.0, 0.5}) {
       Row row;
@@ -102,6 +115,7 @@ int main(int argc, char** argv) {
     std::printf("(figure4 skipped: %s)\n", e.what());
   }
   for (int n : {5, 10, 20, 50}) {
+    if (!paper || n > max_obstacles) break;
     Row row;
     row.family = "field " + std::to_string(n) + " x2 pieces";
     for (int i = 0; i < runs; ++i) {
@@ -110,6 +124,22 @@ int main(int argc, char** argv) {
       f.obstacles = n;
       f.max_pieces = 2;
       f.workspace = 10.0;
+      run(row, planner::generateField(f), {}, logp);
+    }
+    print(row);
+  }
+  for (int n : {10, 20, 50, 100, 200}) {
+    if (!scaling || n > max_obstacles) break;
+    Row row;
+    row.family = "scaling " + std::to_string(n) + " x1-4 r2";
+    for (int i = 0; i < runs; ++i) {
+      planner::FieldOptions f;
+      f.seed = 5000 + static_cast<std::uint64_t>(i);
+      f.obstacles = n;
+      f.max_pieces = 4;
+      f.polygons = true;
+      f.speed_ratio = 2.0;
+      f.workspace = 20.0;
       run(row, planner::generateField(f), {}, logp);
     }
     print(row);

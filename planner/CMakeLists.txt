@@ -10,6 +10,7 @@ add_library(stplan_planner
   src/lp.cpp
   src/problem.cpp
   src/sequence_lp.cpp
+  src/transition.cpp
   src/cell_search.cpp
   src/planner.cpp
   src/exact_milp.cpp

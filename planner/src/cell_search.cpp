@@ -6,10 +6,11 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "transition.h"
+
 namespace stplan::planner::internal {
 
 namespace {
-
 struct Node {
   int parent = -1;
   Cell cell;
@@ -28,6 +29,8 @@ constexpr long kImproveExpansionsMin = 30;
 constexpr double kImproveExpansionsFactor = 1.0;
 constexpr double kCostEpsilon = 1e-9;
 constexpr double kTouchTolerance = 1e-7;  // m: a waypoint this close to a face touches it
+// Waypoints each LP optimises; earlier ones stay where the parent put them.
+constexpr int kWindow = 8;
 
 struct Entry {
   double prio;      // the order key of the current phase
@@ -85,7 +88,10 @@ class Search {
         // Every useful move is explored: widen to the full neighbourhood of
         // the expanded cells, best first; then, before declaring
         // infeasibility, search every simple path of cells.
-        if (!widen()) startExhaustive();
+        if (!widen()) {
+          if (!full_lps_ && frozen_failures_ > 0) restartFull();
+          else startExhaustive();
+        }
         continue;
       }
       const Entry e = open_.top();
@@ -189,11 +195,68 @@ class Search {
     return cells;
   }
 
-  // Solves the node's LP; false when the cell sequence admits no motion.
-  bool evaluate(Node& node) {
-    const SequenceLp lp = solveSequenceLp(p_, sequenceFor(node), node.rows, false);
+  // The LP of a cell sequence. Beyond kWindow waypoints the earlier ones stay
+  // where `prefix` (the parent's solution) put them, so the LP keeps a
+  // bounded size however long the sequence grows. A frozen LP is a
+  // restriction of the full one: its plans are valid and its value bounds
+  // the full one from above, but its infeasibility proves nothing, so a
+  // search that ends without a plan is repeated with full LPs
+  // (restartFull()). `frozen` tells how many waypoints were kept.
+  SequenceLp solve(const std::vector<const Cell*>& cells, const std::vector<VecX>& prefix,
+                   const std::vector<FaceRow>& hints, bool goal_in_last, int& frozen) {
+    const int k = static_cast<int>(cells.size()) - 1;
+    frozen = exhaustive_ || full_lps_ ? 0 : std::clamp(k - kWindow, 0, static_cast<int>(prefix.size()));
+    if (frozen == 0) {
+      SequenceLp lp = solveSequenceLp(p_, p_.start, cells, hints, goal_in_last);
+      result_.lps_solved += lp.solves;
+      return lp;
+    }
+    const std::vector<const Cell*> window(cells.begin() + frozen, cells.end());
+    std::vector<FaceRow> kept, shifted;
+    for (const FaceRow& r : hints) {
+      if (r.point > frozen) shifted.push_back({r.point - frozen, r.piece, r.face});
+      else kept.push_back(r);
+    }
+    SequenceLp lp = solveSequenceLp(p_, prefix[frozen - 1], window, shifted, goal_in_last);
     result_.lps_solved += lp.solves;
-    if (!lp.feasible) return false;
+    if (!lp.feasible) return lp;
+    for (FaceRow& r : lp.rows) r.point += frozen;
+    kept.insert(kept.end(), lp.rows.begin(), lp.rows.end());
+    lp.rows = std::move(kept);
+    lp.points.insert(lp.points.begin(), prefix.begin(), prefix.begin() + frozen);
+    if (p_.objective != ObjectiveType::kMinTime) lp.value += pathLength(lp.points, frozen);
+    return lp;
+  }
+
+  // Length of start, z_1, ..., z_n in the LP's polygonal norm.
+  double pathLength(const std::vector<VecX>& points, int n) const {
+    double length = 0.0;
+    const VecX* a = &p_.start;
+    for (int i = 0; i < n; ++i) {
+      double seg = 0.0;
+      for (const VecX& dir : p_.length_dirs) seg = std::max(seg, dir.dot(points[i].head(p_.dim) - a->head(p_.dim)));
+      length += seg;
+      a = &points[i];
+    }
+    return length;
+  }
+
+  // The waypoints z_1..z_k of a node (without the relaxed goal point).
+  std::vector<VecX> waypoints(const Node& node) const {
+    return {node.points.begin(), node.points.begin() + node.depth};
+  }
+
+  // Solves the node's LP; false when the cell sequence admits no motion
+  // (or, for a frozen LP, none from the kept waypoints).
+  bool evaluate(Node& node) {
+    int frozen = 0;
+    const SequenceLp lp =
+        solve(sequenceFor(node), node.parent < 0 ? std::vector<VecX>{} : waypoints(nodes_[node.parent]),
+              node.rows, false, frozen);
+    if (!lp.feasible) {
+      if (frozen > 0) ++frozen_failures_;
+      return false;
+    }
     node.key = lp.value;
     node.points = lp.points;
     node.rows = lp.rows;
@@ -255,8 +318,9 @@ class Search {
       for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
         if (faceValue(p_, j, n.cell[j], g) < -kRowTolerance) hints.push_back({n.depth + 1, j, n.cell[j]});
       }
-      const SequenceLp lp = solveSequenceLp(p_, sequence(n), hints, true);
-      result_.lps_solved += lp.solves;
+      int frozen = 0;
+      const SequenceLp lp = solve(sequence(n), waypoints(n), hints, true, frozen);
+      if (!lp.feasible && frozen > 0) ++frozen_failures_;
       if (lp.feasible) {
         goal_points_[id] = lp.points;
         open_.push({lp.value, lp.value, lp.value, order_++, id, true});
@@ -298,11 +362,26 @@ class Search {
   bool tryPlan(int id, double value) {
     if (have_plan_ && value >= result_.value - kCostEpsilon) return false;
     const Node& n = nodes_[id];
-    std::vector<VecX> points{p_.start};
     const auto it = goal_points_.find(id);
+    std::vector<VecX> points{p_.start};
     const std::vector<VecX>& tail = it != goal_points_.end() ? it->second : n.points;
     points.insert(points.end(), tail.begin(), tail.end());
-    if (!accept_(points)) return false;
+    // Frozen waypoints: one LP over the whole sequence may move them all.
+    bool accepted = false;
+    if (!full_lps_ && !exhaustive_ && n.depth > kWindow) {
+      const SequenceLp whole = solveSequenceLp(p_, p_.start, sequence(n), n.rows, true);
+      result_.lps_solved += whole.solves;
+      if (whole.feasible && whole.value < value - kCostEpsilon) {
+        std::vector<VecX> better{p_.start};
+        better.insert(better.end(), whole.points.begin(), whole.points.end());
+        if (accept_(better)) {
+          points = std::move(better);
+          value = whole.value;
+          accepted = true;
+        }
+      }
+    }
+    if (!accepted && !accept_(points)) return false;
     have_plan_ = true;
     result_.points = std::move(points);
     result_.value = value;
@@ -378,13 +457,27 @@ class Search {
     return (nb * fa.b + na * fb.b) / (na + nb) < 0.0;
   }
 
+  // transitionPossible(), remembered per (piece, from, to).
+  bool canMove(int j, int from, int to) {
+    if (move_ok_.empty()) move_ok_.resize(p_.pieces.size());
+    const int faces = static_cast<int>(p_.pieces[j].faces.size());
+    std::vector<std::int8_t>& known = move_ok_[j];
+    if (known.empty()) known.assign(static_cast<std::size_t>(faces * faces), -1);
+    std::int8_t& ok = known[static_cast<std::size_t>(from * faces + to)];
+    if (ok < 0) {
+      ok = transitionPossible(p_, j, from, to) ? 1 : 0;
+      ++result_.lps_solved;
+    }
+    return ok == 1;
+  }
+
   // Children: change the face of one piece (see movers()).
   void expand(int id, bool all) {
     for (int j : movers(nodes_[id], all)) {
       const std::uint16_t current = nodes_[id].cell[j];
       const int faces = static_cast<int>(p_.pieces[j].faces.size());
       for (int f = 0; f < faces; ++f) {
-        if (f == current || opposite(j, current, f)) continue;
+        if (f == current || opposite(j, current, f) || !canMove(j, current, f)) continue;
         Node child;
         child.parent = id;
         child.cell = nodes_[id].cell;
@@ -424,6 +517,18 @@ class Search {
     open_.push({nodes_[id].key, nodes_[id].key, 0.0, order_++, id, false});
   }
 
+  // The search again from the start cell, with every LP over the whole
+  // sequence (no frozen waypoints): what the frozen LPs cut off is back.
+  void restartFull() {
+    full_lps_ = true;
+    open_ = {};
+    closed_.clear();
+    best_key_.clear();
+    expanded_.clear();
+    Node root = nodes_[0];
+    push(std::move(root));
+  }
+
   bool onPath(int id, const Cell& cell) const {
     for (int at = id; at >= 0; at = nodes_[at].parent) {
       if (nodes_[at].cell == cell) return true;
@@ -453,9 +558,12 @@ class Search {
   std::unordered_map<std::string, double> best_key_;
   std::unordered_map<int, std::vector<VecX>> goal_points_;
   std::vector<int> expanded_;
+  std::vector<std::vector<std::int8_t>> move_ok_;  // per piece: from * faces + to -> -1 unknown, 0, 1
   long order_ = 0;
   bool have_plan_ = false;
   bool exhaustive_ = false;
+  bool full_lps_ = false;       // no frozen waypoints (after restartFull())
+  long frozen_failures_ = 0;    // frozen LPs found infeasible
   bool improving_ = false;
   SearchResult result_;
 };

@@ -16,7 +16,7 @@ bool hasRow(const std::vector<FaceRow>& rows, const FaceRow& r) {
 
 }  // namespace
 
-SequenceLp solveSequenceLp(const Problem& p, const std::vector<const Cell*>& cells,
+SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector<const Cell*>& cells,
                            const std::vector<FaceRow>& hints, bool goal_in_last) {
   const int d = p.dim;
   const int z = d + 1;
@@ -64,7 +64,7 @@ SequenceLp solveSequenceLp(const Problem& p, const std::vector<const Cell*>& cel
           cols.push_back(x_col(i, c));
           vals.push_back(-dir[c]);
         } else {
-          rhs += dir[c] * p.start[c];
+          rhs += dir[c] * from[c];
         }
       }
       cols.push_back(t_col(i + 1));
@@ -73,7 +73,7 @@ SequenceLp solveSequenceLp(const Problem& p, const std::vector<const Cell*>& cel
         cols.push_back(t_col(i));
         vals.push_back(p.speed.cap);
       } else {
-        rhs -= p.speed.cap * p.start[d];
+        rhs -= p.speed.cap * from[d];
       }
       lp.addRow(cols, vals, -inf, rhs);
     }
@@ -98,7 +98,7 @@ SequenceLp solveSequenceLp(const Problem& p, const std::vector<const Cell*>& cel
             cols.push_back(x_col(i, c));
             vals.push_back(dir[c]);
           } else {
-            rhs -= dir[c] * p.start[c];
+            rhs -= dir[c] * from[c];
           }
         }
         lp.addRow(cols, vals, rhs, inf);

@@ -31,11 +31,13 @@ struct SequenceLp {
   int solves = 0;              ///< LP solves, including lazy re-solves
 };
 
-/// Solves the LP for `cells` (C_0 holds the start). With `goal_in_last`, the
+/// Solves the LP for `cells` from the fixed space-time point `from` in C_0
+/// (the start, or a waypoint the search keeps). With `goal_in_last`, the
 /// final point (goal, T) must lie in C_k too (a complete plan); without, the
 /// last segment ignores obstacles and its value is a lower bound on every
-/// plan through this cell sequence (the A* key).
-SequenceLp solveSequenceLp(const Problem& problem, const std::vector<const Cell*>& cells,
+/// plan through this cell sequence from `from` (the A* key). For the
+/// distance objectives the value counts the length from `from` only.
+SequenceLp solveSequenceLp(const Problem& problem, const VecX& from, const std::vector<const Cell*>& cells,
                            const std::vector<FaceRow>& hints, bool goal_in_last);
 
 /// Value of face f of piece j at space-time point z (>= 0: outside the piece).
