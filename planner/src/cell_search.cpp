@@ -478,6 +478,8 @@ class Search {
       const int faces = static_cast<int>(p_.pieces[j].faces.size());
       for (int f = 0; f < faces; ++f) {
         if (f == current || opposite(j, current, f) || !canMove(j, current, f)) continue;
+        ++result_.lps_solved;
+        if (!transitionPossible(p_, nodes_[id].cell, j, static_cast<std::uint16_t>(f))) continue;
         Node child;
         child.parent = id;
         child.cell = nodes_[id].cell;
