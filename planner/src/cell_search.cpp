@@ -21,10 +21,10 @@ struct Node {
   bool fully_expanded = false;
 };
 
-// Phase 1 looks for a first plan quickly with weighted keys g + w h; phase 2
-// improves on it with plain A* keys (g + h, the LP lower bound) until the
-// lower bound meets the plan's cost or its budget is spent.
-constexpr double kGreedyWeight = 3.0;
+// Phase 1 looks for a first plan quickly with weighted keys g + w h
+// (SearchLimits::greedy_weight); phase 2 improves on it with plain A* keys
+// (g + h, the LP lower bound) until the lower bound meets the plan's cost or
+// its budget is spent.
 constexpr long kImproveExpansionsMin = 30;
 constexpr double kImproveExpansionsFactor = 1.0;
 constexpr double kCostEpsilon = 1e-9;
@@ -123,6 +123,9 @@ class Search {
       }
       if (const char* why = limitReached()) return have_plan_ ? found() : stopped(why);
       if (improving_ && result_.nodes_expanded >= improve_budget) return found();
+      if (!have_plan_ && limits_.first_plan_budget > 0 && result_.nodes_expanded >= limits_.first_plan_budget) {
+        return stopped(kBudgetSpent);
+      }
       ++result_.nodes_expanded;
       expanded_.push_back(e.node);
       if (exhaustive_) {
@@ -150,7 +153,7 @@ class Search {
   }
 
   double priority(double key, double g) const {
-    return improving_ ? key : g + kGreedyWeight * (key - g);
+    return improving_ ? key : g + limits_.greedy_weight * (key - g);
   }
 
   void rekey() {
@@ -176,6 +179,9 @@ class Search {
     for (const VecX& dir : p_.length_dirs) rest = std::max(rest, dir.dot(p_.goal - zk.head(p_.dim)));
     return std::max(0.0, node.key - rest);
   }
+
+  // Insertion order for ties: oldest first, or newest first.
+  long nextOrder() { return limits_.newest_first ? -order_++ : order_++; }
 
   const char* limitReached() const {
     if (limits_.node_limit > 0 && result_.nodes_expanded >= limits_.node_limit) return "node limit reached";
@@ -306,10 +312,10 @@ class Search {
     const bool at_goal = relaxedGoalInCell(node);
     best_key_[cellKey(node.cell)] = key;
     nodes_.push_back(std::move(node));
-    open_.push({priority(key, g), key, g, order_++, id, false});
+    open_.push({priority(key, g), key, g, nextOrder(), id, false});
     if (at_goal) {
       // The relaxed last segment already stays in the cell: a complete plan.
-      open_.push({key, key, key, order_++, id, true});
+      open_.push({key, key, key, nextOrder(), id, true});
     } else if (goalRayMeetsCell(nodes_[id])) {
       // The goal is in this cell at some later time (waiting): price it.
       Node& n = nodes_[id];
@@ -323,7 +329,7 @@ class Search {
       if (!lp.feasible && frozen > 0) ++frozen_failures_;
       if (lp.feasible) {
         goal_points_[id] = lp.points;
-        open_.push({lp.value, lp.value, lp.value, order_++, id, true});
+        open_.push({lp.value, lp.value, lp.value, nextOrder(), id, true});
       }
     }
   }
@@ -516,7 +522,7 @@ class Search {
     root.parent = -1;
     nodes_.push_back(root);
     const int id = static_cast<int>(nodes_.size()) - 1;
-    open_.push({nodes_[id].key, nodes_[id].key, 0.0, order_++, id, false});
+    open_.push({nodes_[id].key, nodes_[id].key, 0.0, nextOrder(), id, false});
   }
 
   // The search again from the start cell, with every LP over the whole

@@ -17,9 +17,17 @@ struct SearchLimits {
   std::chrono::steady_clock::time_point deadline;
   long node_limit = 0;
   std::function<bool()> should_stop;
+  /// Expansions allowed before a first plan (0: no limit); then kLimit.
+  long first_plan_budget = 0;
+  /// The first round's keys g + w h; and among equal keys, newest first.
+  double greedy_weight = 3.0;
+  bool newest_first = false;
 };
 
 enum class SearchStatus { kFound, kExhausted, kLimit };
+
+/// SearchResult::reason when SearchLimits::first_plan_budget stopped it.
+inline constexpr const char* kBudgetSpent = "expansion budget spent";
 
 struct SearchResult {
   SearchStatus status = SearchStatus::kExhausted;

@@ -19,6 +19,10 @@ namespace {
 // covered.
 constexpr double kPlanningSlack = 0.0;
 
+// Expansions the first search round may spend before a first plan; each
+// later round doubles it.
+constexpr long kFirstRoundBudget = 250;
+
 // Drops repeated points and points in the middle of a straight space-time run.
 Trajectory simplify(const std::vector<VecX>& points, int dim) {
   Trajectory t;
@@ -92,9 +96,27 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     accepted = std::move(t);
     return true;
   };
-  const internal::SearchResult r = internal::searchCells(problem, limits, accept);
-  out.stats["nodes_expanded"] = static_cast<double>(r.nodes_expanded);
-  out.stats["lps_solved"] = static_cast<double>(r.lps_solved);
+  // Rounds with doubling budgets, each searching afresh with another
+  // weight and tie order: which ordering finds a first plan fast varies
+  // from field to field, and the time to a first plan is heavy-tailed, so
+  // restarts cut the tail (as in SAT solvers). A round ends with a plan,
+  // with a proof that none exists (its search ran dry), or at its budget.
+  internal::SearchResult r;
+  long nodes = 0, lps = 0;
+  for (int round = 0;; ++round) {
+    static constexpr struct { double weight; bool newest_first; } kRounds[] = {
+        {3.0, false}, {8.0, true}, {1.5, false}, {3.0, true}};
+    limits.greedy_weight = kRounds[round % 4].weight;
+    limits.newest_first = kRounds[round % 4].newest_first;
+    limits.first_plan_budget = kFirstRoundBudget << std::min(round, 40);
+    if (limits.node_limit > 0) limits.node_limit = std::max(1L, options.node_limit - nodes);
+    r = internal::searchCells(problem, limits, accept);
+    nodes += r.nodes_expanded;
+    lps += r.lps_solved;
+    if (r.status != internal::SearchStatus::kLimit || r.reason != internal::kBudgetSpent) break;
+  }
+  out.stats["nodes_expanded"] = static_cast<double>(nodes);
+  out.stats["lps_solved"] = static_cast<double>(lps);
   out.stats["plan_seconds"] = seconds();
   switch (r.status) {
     case internal::SearchStatus::kFound:
