@@ -23,7 +23,7 @@ function(stplan_test name)
 endfunction()
 
 stplan_test(test_geometry
-  SOURCES planner/polytope_test.cpp planner/spacetime_test.cpp
+  SOURCES planner/polytope_test.cpp planner/spacetime_test.cpp planner/hull3d_test.cpp
   LIBS stplan_planner stplan_io)
 stplan_test(test_planner
   SOURCES planner/planner_test.cpp planner/golden_test.cpp
