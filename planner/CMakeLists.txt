@@ -8,6 +8,7 @@ add_library(stplan_planner
   src/segment_distance.cpp
   src/checker.cpp
   src/lp.cpp
+  src/dense_lp.cpp
   src/problem.cpp
   src/sequence_lp.cpp
   src/transition.cpp

@@ -28,6 +28,11 @@ stplan_test(test_geometry
 stplan_test(test_planner
   SOURCES planner/planner_test.cpp planner/golden_test.cpp
   LIBS stplan_planner stplan_io)
+# The dense LP solver against Clp (internal headers of planner/src).
+stplan_test(test_lp
+  SOURCES planner/dense_lp_test.cpp
+  LIBS stplan_planner)
+target_include_directories(test_lp PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 stplan_test(test_checker
   SOURCES planner/checker_test.cpp
   LIBS stplan_planner stplan_io)

@@ -1,6 +1,8 @@
-// A small linear program, solved with COIN-OR Clp. The only code that
-// includes solver headers. Supports adding rows after a solve and
-// re-solving from the previous basis (the lazy constraints of the cell LPs).
+// A small linear program: solved by the dense dual simplex of dense_lp.h,
+// with COIN-OR Clp as the fallback (numerical trouble, iteration limit or
+// more than kMaxDenseColumns columns). The only code that includes Clp
+// headers. Supports adding rows after a solve and re-solving from the
+// previous basis (the lazy constraints of the cell LPs).
 #pragma once
 
 #include <memory>
@@ -26,18 +28,23 @@ class LinearProgram {
   Status solve();
   const std::vector<double>& solution() const { return solution_; }
   double objective() const { return objective_; }
-  int rows() const { return static_cast<int>(row_lo_.size()) + solved_rows_; }
+  int rows() const;
+
+  /// Tests and measurements: solve with Clp only. Before the first solve.
+  void useClpOnly();
+  /// Whether Clp solved (or will solve) this program.
+  bool usesClp() const;
 
   static constexpr double kInf = 1e30;
+  /// Beyond this many columns the O(n^2) pivots lose to Clp's sparse ones.
+  static constexpr int kMaxDenseColumns = 400;
 
  private:
   struct Impl;
+  static std::vector<std::unique_ptr<Impl>>& pool();
+  Status solveClp();
+
   std::unique_ptr<Impl> impl_;
-  std::vector<double> col_lo_, col_hi_, cost_;
-  // Rows not yet handed to the solver, in row-major form.
-  std::vector<int> row_start_{0}, row_cols_;
-  std::vector<double> row_vals_, row_lo_, row_hi_;
-  int solved_rows_ = 0;
   std::vector<double> solution_;
   double objective_ = 0.0;
 };
