@@ -18,6 +18,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,23 @@ void print(const Row& r) {
               100.0 * r.infeasible / n, 100.0 * r.failed / n, r.invalid);
 }
 
+// One row per obstacle count: `runs` fields seeded first_seed, first_seed + 1, ...
+void fields(const std::string& name, const std::string& suffix, planner::FieldOptions f,
+            std::uint64_t first_seed, std::initializer_list<int> counts, int runs, int max_obstacles,
+            std::ofstream* log) {
+  for (int n : counts) {
+    if (n > max_obstacles) break;
+    Row row;
+    row.family = name + " " + std::to_string(n) + suffix;
+    f.obstacles = n;
+    for (int i = 0; i < runs; ++i) {
+      f.seed = first_seed + static_cast<std::uint64_t>(i);
+      run(row, planner::generateField(f), {}, log);
+    }
+    print(row);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,48 +119,32 @@ int main(int argc, char** argv) {
               "invalid");
   const bool paper = suite == "all" || suite == "paper", scaling = suite == "all" || suite == "scaling";
 
-  if (paper) try {
-    const planner::Scenario fig = io::readScenarioFile(scenarios + "/figure4.json");
-    for (double v : {1.5, 1.0, 0.5}) {
-      Row row;
-      row.family = "figure4 v=" + std::to_string(v).substr(0, 3);
-      planner::PlannerOptions opt;
-      opt.vmax = v;
-      for (int i = 0; i < runs; ++i) run(row, fig, opt, logp);
-      print(row);
+  if (paper) {
+    try {
+      const planner::Scenario fig = io::readScenarioFile(scenarios + "/figure4.json");
+      for (double v : {1.5, 1.0, 0.5}) {
+        Row row;
+        row.family = "figure4 v=" + std::to_string(v).substr(0, 3);
+        planner::PlannerOptions opt;
+        opt.vmax = v;
+        for (int i = 0; i < runs; ++i) run(row, fig, opt, logp);
+        print(row);
+      }
+    } catch (const io::InputError& e) {
+      std::printf("(figure4 skipped: %s)\n", e.what());
     }
-  } catch (const io::InputError& e) {
-    std::printf("(figure4 skipped: %s)\n", e.what());
+    planner::FieldOptions squares;  // issue 3: 10 m, moving squares, 2 pieces
+    squares.max_pieces = 2;
+    squares.workspace = 10.0;
+    fields("field", " x2 pieces", squares, 1000, {5, 10, 20, 50}, runs, max_obstacles, logp);
   }
-  for (int n : {5, 10, 20, 50}) {
-    if (!paper || n > max_obstacles) break;
-    Row row;
-    row.family = "field " + std::to_string(n) + " x2 pieces";
-    for (int i = 0; i < runs; ++i) {
-      planner::FieldOptions f;
-      f.seed = 1000 + static_cast<std::uint64_t>(i);
-      f.obstacles = n;
-      f.max_pieces = 2;
-      f.workspace = 10.0;
-      run(row, planner::generateField(f), {}, logp);
-    }
-    print(row);
-  }
-  for (int n : {10, 20, 50, 100, 200}) {
-    if (!scaling || n > max_obstacles) break;
-    Row row;
-    row.family = "scaling " + std::to_string(n) + " x1-4 r2";
-    for (int i = 0; i < runs; ++i) {
-      planner::FieldOptions f;
-      f.seed = 5000 + static_cast<std::uint64_t>(i);
-      f.obstacles = n;
-      f.max_pieces = 4;
-      f.polygons = true;
-      f.speed_ratio = 2.0;
-      f.workspace = 20.0;
-      run(row, planner::generateField(f), {}, logp);
-    }
-    print(row);
+  if (scaling) {
+    planner::FieldOptions mixed;  // issue 7: 20 m, squares and polygons, 1-4 pieces, up to 2x speed
+    mixed.max_pieces = 4;
+    mixed.polygons = true;
+    mixed.speed_ratio = 2.0;
+    mixed.workspace = 20.0;
+    fields("scaling", " x1-4 r2", mixed, 5000, {10, 20, 50, 100, 200}, runs, max_obstacles, logp);
   }
   return 0;
 }
