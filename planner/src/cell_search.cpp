@@ -11,6 +11,7 @@
 namespace stplan::planner::internal {
 
 namespace {
+
 struct Node {
   int parent = -1;
   Cell cell;
@@ -207,11 +208,11 @@ class Search {
   // restriction of the full one: its plans are valid and its value bounds
   // the full one from above, but its infeasibility proves nothing, so a
   // search that ends without a plan is repeated with full LPs
-  // (restartFull()). `frozen` tells how many waypoints were kept.
+  // (restartFull()); frozen_failures_ counts when that is needed.
   SequenceLp solve(const std::vector<const Cell*>& cells, const std::vector<VecX>& prefix,
-                   const std::vector<FaceRow>& hints, bool goal_in_last, int& frozen) {
+                   const std::vector<FaceRow>& hints, bool goal_in_last) {
     const int k = static_cast<int>(cells.size()) - 1;
-    frozen = exhaustive_ || full_lps_ ? 0 : std::clamp(k - kWindow, 0, static_cast<int>(prefix.size()));
+    const int frozen = exhaustive_ || full_lps_ ? 0 : std::clamp(k - kWindow, 0, static_cast<int>(prefix.size()));
     if (frozen == 0) {
       SequenceLp lp = solveSequenceLp(p_, p_.start, cells, hints, goal_in_last);
       result_.lps_solved += lp.solves;
@@ -225,7 +226,10 @@ class Search {
     }
     SequenceLp lp = solveSequenceLp(p_, prefix[frozen - 1], window, shifted, goal_in_last);
     result_.lps_solved += lp.solves;
-    if (!lp.feasible) return lp;
+    if (!lp.feasible) {
+      ++frozen_failures_;
+      return lp;
+    }
     for (FaceRow& r : lp.rows) r.point += frozen;
     kept.insert(kept.end(), lp.rows.begin(), lp.rows.end());
     lp.rows = std::move(kept);
@@ -255,14 +259,10 @@ class Search {
   // Solves the node's LP; false when the cell sequence admits no motion
   // (or, for a frozen LP, none from the kept waypoints).
   bool evaluate(Node& node) {
-    int frozen = 0;
     const SequenceLp lp =
         solve(sequenceFor(node), node.parent < 0 ? std::vector<VecX>{} : waypoints(nodes_[node.parent]),
-              node.rows, false, frozen);
-    if (!lp.feasible) {
-      if (frozen > 0) ++frozen_failures_;
-      return false;
-    }
+              node.rows, false);
+    if (!lp.feasible) return false;
     node.key = lp.value;
     node.points = lp.points;
     node.rows = lp.rows;
@@ -324,9 +324,7 @@ class Search {
       for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
         if (faceValue(p_, j, n.cell[j], g) < -kRowTolerance) hints.push_back({n.depth + 1, j, n.cell[j]});
       }
-      int frozen = 0;
-      const SequenceLp lp = solve(sequence(n), waypoints(n), hints, true, frozen);
-      if (!lp.feasible && frozen > 0) ++frozen_failures_;
+      const SequenceLp lp = solve(sequence(n), waypoints(n), hints, true);
       if (lp.feasible) {
         goal_points_[id] = lp.points;
         open_.push({lp.value, lp.value, lp.value, nextOrder(), id, true});
@@ -368,8 +366,8 @@ class Search {
   bool tryPlan(int id, double value) {
     if (have_plan_ && value >= result_.value - kCostEpsilon) return false;
     const Node& n = nodes_[id];
-    const auto it = goal_points_.find(id);
     std::vector<VecX> points{p_.start};
+    const auto it = goal_points_.find(id);
     const std::vector<VecX>& tail = it != goal_points_.end() ? it->second : n.points;
     points.insert(points.end(), tail.begin(), tail.end());
     // Frozen waypoints: one LP over the whole sequence may move them all.
