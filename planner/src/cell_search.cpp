@@ -20,6 +20,7 @@ struct Node {
   std::vector<VecX> points;      // z_1..z_k and the relaxed (goal, T)
   std::vector<FaceRow> rows;     // face rows its LP needed (hints for children)
   bool fully_expanded = false;
+  int moved = -1;                // the piece whose face the move changed
 };
 
 // Phase 1 looks for a first plan quickly with weighted keys g + w h
@@ -175,11 +176,14 @@ class Search {
     if (p_.objective == ObjectiveType::kMinTime) {
       return node.depth == 0 ? p_.start[p_.dim] : node.points[node.depth - 1][p_.dim];
     }
-    const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
+    const VecX& zk = lastPoint(node);
     double rest = 0.0;
     for (const VecX& dir : p_.length_dirs) rest = std::max(rest, dir.dot(p_.goal - zk.head(p_.dim)));
     return std::max(0.0, node.key - rest);
   }
+
+  // z_k: where the node's cell sequence ends (the start for the root).
+  const VecX& lastPoint(const Node& n) const { return n.depth == 0 ? p_.start : n.points[n.depth - 1]; }
 
   // Insertion order for ties: oldest first, or newest first.
   long nextOrder() { return limits_.newest_first ? -order_++ : order_++; }
@@ -270,17 +274,28 @@ class Search {
     return true;
   }
 
-  // Re-chooses, for free, the face of every piece that the relaxed last
-  // segment z_k -> (goal, T) would cross although a single face of that
-  // piece holds at both ends: the segment then stays outside the piece by
-  // that face. Only pieces truly in the way are left for the search to go
-  // around; the cell still holds z_k, so the sequence stays valid. (An
-  // improvement on the paper, whose cells keep the located faces.)
+  // Re-chooses, for free, the face of every piece from where the node ends,
+  // so that the cell depends on its last waypoint z_k and relaxed goal point
+  // (goal, T), not on the path that led there: a piece that one face keeps
+  // off the whole relaxed segment z_k -> (goal, T) gets the face that keeps
+  // it farthest off; a piece the segment runs into gets the face z_k is
+  // farthest outside of (as the start is located). The piece the move has
+  // just changed keeps its new face unless that fails at (goal, T): it is
+  // the way round that the move chose (re-choosing it too undid moves round
+  // the walls of scenarios/maze.json). The cell still holds z_k, so the
+  // sequence stays valid. Without this, the faces of the
+  // pieces in the way are whatever earlier moves left, and the search
+  // enumerates their combinations at one space-time point (thousands of
+  // expansions at one point in some random fields). An improvement on the
+  // paper, whose cells keep the located faces. The exhaustive pass keeps
+  // every cell path: there only pieces whose face fails at (goal, T) are
+  // re-chosen, and only to a face that keeps the segment off.
   void normalize(Node& node) const {
-    const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
+    const VecX& zk = lastPoint(node);
     const VecX& g = node.points.back();
+    const bool canonical = !exhaustive_;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      if (faceValue(p_, j, node.cell[j], g) >= -kRowTolerance) continue;
+      if ((!canonical || j == node.moved) && faceValue(p_, j, node.cell[j], g) >= -kRowTolerance) continue;
       const auto& faces = p_.pieces[j].faces;
       int best = -1;
       double best_value = 0.0;
@@ -291,7 +306,16 @@ class Search {
           best_value = v;
         }
       }
-      if (best < 0) continue;
+      if (best < 0 && canonical && j != node.moved) {
+        for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+          const double v = faces[f].eval(zk);
+          if (best < 0 || v > best_value) {
+            best = f;
+            best_value = v;
+          }
+        }
+      }
+      if (best < 0 || best == node.cell[j]) continue;
       node.cell[j] = static_cast<std::uint16_t>(best);
       if (node.depth > 0) node.rows.push_back({node.depth, j, static_cast<std::uint16_t>(best)});
     }
@@ -419,7 +443,7 @@ class Search {
   // gone round, whose next face may be the way on). Widening (all) returns
   // the pieces the first pass left out.
   std::vector<int> movers(const Node& node, bool all) const {
-    const VecX& zk = node.depth == 0 ? p_.start : node.points[node.depth - 1];
+    const VecX& zk = lastPoint(node);
     const VecX& g = node.points.back();
     std::vector<int> blocking;
     int first = -1;
@@ -489,6 +513,7 @@ class Search {
         child.cell = nodes_[id].cell;
         child.cell[j] = static_cast<std::uint16_t>(f);
         child.depth = nodes_[id].depth + 1;
+        child.moved = j;
         child.rows = nodes_[id].rows;
         child.rows.push_back({child.depth, j, current});
         child.rows.push_back({child.depth, j, static_cast<std::uint16_t>(f)});

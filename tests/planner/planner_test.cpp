@@ -160,6 +160,28 @@ TEST(Planner, RandomFieldsPlansAreValid) {
   EXPECT_GE(solved, 25);
 }
 
+// Fields of `stplan stress` (20 moving boxes) where the robot meets a block
+// coming at it: with cells that kept whatever faces earlier moves left for
+// the pieces in the way, the search enumerated their combinations at one
+// space-time point and spent thousands of expansions without a plan
+// (seed 131: 4815 in 2 s). Cells that depend on where they end (normalize()
+// in cell_search.cpp) solve each in under 200.
+TEST(Planner, CrowdedFieldsNeedNoEnumerationOfFaces) {
+  for (std::uint64_t seed : {131, 541, 897, 945}) {
+    FieldOptions f;
+    f.seed = seed;
+    f.obstacles = 20;
+    f.safety_margin = 0.02;
+    const Scenario sc = generateField(f);
+    PlannerOptions o;
+    o.time_limit_s = 600.0;
+    o.node_limit = 2000;
+    const Plan p = plan(sc, o);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << sc.name << ": " << p.reason;
+    EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid) << sc.name;
+  }
+}
+
 TEST(Planner, Deterministic) {
   FieldOptions f;
   f.seed = 11;
