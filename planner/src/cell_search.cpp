@@ -64,15 +64,8 @@ class Search {
     const int n = static_cast<int>(p_.pieces.size());
     Node root;
     root.cell.resize(n);
-    for (int j = 0; j < n; ++j) {
-      // The face that locates the start: the most violated one (algorithm.md 2).
-      const auto& faces = p_.pieces[j].faces;
-      int best = 0;
-      for (int f = 1; f < static_cast<int>(faces.size()); ++f) {
-        if (faces[f].eval(p_.start) > faces[best].eval(p_.start)) best = f;
-      }
-      root.cell[j] = static_cast<std::uint16_t>(best);
-    }
+    // The faces that locate the start: the most violated ones (algorithm.md 2).
+    for (int j = 0; j < n; ++j) root.cell[j] = static_cast<std::uint16_t>(locatedFace(j, p_.start));
     if (!evaluate(root)) {
       result_.status = SearchStatus::kExhausted;
       result_.reason = "no motion from the start reaches the goal within the horizon";
@@ -276,49 +269,85 @@ class Search {
 
   // Re-chooses, for free, the face of every piece from where the node ends,
   // so that the cell depends on its last waypoint z_k and relaxed goal point
-  // (goal, T), not on the path that led there: a piece that one face keeps
-  // off the whole relaxed segment z_k -> (goal, T) gets the face that keeps
-  // it farthest off; a piece the segment runs into gets the face z_k is
-  // farthest outside of (as the start is located). The piece the move has
-  // just changed keeps its new face unless that fails at (goal, T): it is
-  // the way round that the move chose (re-choosing it too undid moves round
-  // the walls of scenarios/maze.json). The cell still holds z_k, so the
-  // sequence stays valid. Without this, the faces of the
-  // pieces in the way are whatever earlier moves left, and the search
-  // enumerates their combinations at one space-time point (thousands of
-  // expansions at one point in some random fields). An improvement on the
-  // paper, whose cells keep the located faces. The exhaustive pass keeps
-  // every cell path: there only pieces whose face fails at (goal, T) are
-  // re-chosen, and only to a face that keeps the segment off.
+  // (goal, T), not on the path that led there. Without this the faces are
+  // whatever earlier moves left, and the search enumerates their
+  // combinations at one space-time point (thousands of expansions at one
+  // point in some random fields). Each piece gets the face that keeps the
+  // relaxed segment z_k -> (goal, T) farthest off it where one does, else
+  // the face z_k is farthest outside of (as the start is located). Rounds
+  // with SearchLimits::located_faces always take the latter: the former can
+  // shut the way out of z_k round a block the robot must dodge (goalCell()
+  // then gives a plan's last cell). The piece the move has just changed
+  // keeps its new face, the way round the move chose (re-choosing it undid
+  // the moves round the walls of scenarios/maze.json); without
+  // located_faces, it too is re-chosen when that face fails at (goal, T).
+  // The cell still holds z_k, so the sequence stays valid. (The paper's
+  // cells keep the located faces.) The exhaustive pass keeps every cell
+  // path: there only faces that fail at (goal, T) are re-chosen, to one
+  // that keeps the segment off.
   void normalize(Node& node) const {
     const VecX& zk = lastPoint(node);
     const VecX& g = node.points.back();
-    const bool canonical = !exhaustive_;
+    const bool located = limits_.located_faces && !exhaustive_;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      if ((!canonical || j == node.moved) && faceValue(p_, j, node.cell[j], g) >= -kRowTolerance) continue;
-      const auto& faces = p_.pieces[j].faces;
-      int best = -1;
-      double best_value = 0.0;
-      for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
-        const double v = std::min(faces[f].eval(zk), faces[f].eval(g));
-        if (v >= 0.0 && (best < 0 || v > best_value)) {
-          best = f;
-          best_value = v;
+      int face = node.cell[j];
+      if (!exhaustive_ && j != node.moved) {
+        face = locatedFace(j, zk);
+        if (!located) {
+          const int sep = separatingFace(j, zk, g);
+          if (sep >= 0) face = sep;
         }
+      } else if (!located && faceValue(p_, j, face, g) < -kRowTolerance) {
+        const int sep = separatingFace(j, zk, g);
+        if (sep >= 0) face = sep;
       }
-      if (best < 0 && canonical && j != node.moved) {
-        for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
-          const double v = faces[f].eval(zk);
-          if (best < 0 || v > best_value) {
-            best = f;
-            best_value = v;
-          }
-        }
-      }
-      if (best < 0 || best == node.cell[j]) continue;
-      node.cell[j] = static_cast<std::uint16_t>(best);
-      if (node.depth > 0) node.rows.push_back({node.depth, j, static_cast<std::uint16_t>(best)});
+      if (face == node.cell[j]) continue;
+      node.cell[j] = static_cast<std::uint16_t>(face);
+      if (node.depth > 0) node.rows.push_back({node.depth, j, static_cast<std::uint16_t>(face)});
     }
+  }
+
+  // The node's cell with, for every piece whose face fails at (goal, T), the
+  // face that keeps the relaxed segment z_k -> (goal, T) farthest off it, if
+  // one does: the last cell of a plan that ends with that segment. It holds
+  // z_k too, so it may replace the node's cell. Pieces with no such face
+  // are in the way (see movers()).
+  Cell goalCell(const Node& node) const {
+    const VecX& zk = lastPoint(node);
+    const VecX& g = node.points.back();
+    Cell cell = node.cell;
+    for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
+      if (faceValue(p_, j, cell[j], g) >= -kRowTolerance) continue;
+      const int sep = separatingFace(j, zk, g);
+      if (sep >= 0) cell[j] = static_cast<std::uint16_t>(sep);
+    }
+    return cell;
+  }
+
+  // The face of piece j that z is farthest outside of: where z is.
+  int locatedFace(int j, const VecX& z) const {
+    const auto& faces = p_.pieces[j].faces;
+    int best = 0;
+    for (int f = 1; f < static_cast<int>(faces.size()); ++f) {
+      if (faces[f].eval(z) > faces[best].eval(z)) best = f;
+    }
+    return best;
+  }
+
+  // The face of piece j that keeps the segment a -> b farthest off it, or -1
+  // when no single face keeps it off.
+  int separatingFace(int j, const VecX& a, const VecX& b) const {
+    const auto& faces = p_.pieces[j].faces;
+    int best = -1;
+    double best_value = 0.0;
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+      const double v = std::min(faces[f].eval(a), faces[f].eval(b));
+      if (v >= 0.0 && (best < 0 || v > best_value)) {
+        best = f;
+        best_value = v;
+      }
+    }
+    return best;
   }
 
   // The node is not stored yet, so its sequence is its parent's plus itself.
@@ -333,45 +362,61 @@ class Search {
     const int id = static_cast<int>(nodes_.size());
     const double key = node.key;
     const double g = costSoFar(node);
-    const bool at_goal = relaxedGoalInCell(node);
     best_key_[cellKey(node.cell)] = key;
+    Cell last = goalCell(node);
+    const bool same = last == node.cell;
     nodes_.push_back(std::move(node));
     open_.push({priority(key, g), key, g, nextOrder(), id, false});
-    if (at_goal) {
+    // The goal candidates use goalCell() in the node's place: a node of its
+    // own (never expanded) when that differs.
+    auto candidate = [&] {
+      if (same) return id;
+      Node twin = nodes_[id];
+      for (int j = 0; j < static_cast<int>(last.size()); ++j) {
+        if (last[j] != twin.cell[j] && twin.depth > 0) twin.rows.push_back({twin.depth, j, last[j]});
+      }
+      twin.cell = std::move(last);
+      twin.fully_expanded = true;
+      nodes_.push_back(std::move(twin));
+      return static_cast<int>(nodes_.size()) - 1;
+    };
+    if (relaxedGoalIn(nodes_[id], last)) {
       // The relaxed last segment already stays in the cell: a complete plan.
-      open_.push({key, key, key, nextOrder(), id, true});
-    } else if (goalRayMeetsCell(nodes_[id])) {
+      open_.push({key, key, key, nextOrder(), candidate(), true});
+    } else if (goalRayMeets(last)) {
       // The goal is in this cell at some later time (waiting): price it.
-      Node& n = nodes_[id];
+      const int at = candidate();
+      Node& n = nodes_[at];
       std::vector<FaceRow> hints = n.rows;
-      const VecX& g = n.points.back();
+      const VecX& gp = n.points.back();
       for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-        if (faceValue(p_, j, n.cell[j], g) < -kRowTolerance) hints.push_back({n.depth + 1, j, n.cell[j]});
+        if (faceValue(p_, j, n.cell[j], gp) < -kRowTolerance) hints.push_back({n.depth + 1, j, n.cell[j]});
       }
       const SequenceLp lp = solve(sequence(n), waypoints(n), hints, true);
       if (lp.feasible) {
-        goal_points_[id] = lp.points;
-        open_.push({lp.value, lp.value, lp.value, nextOrder(), id, true});
+        goal_points_[at] = lp.points;
+        open_.push({lp.value, lp.value, lp.value, nextOrder(), at, true});
       }
     }
   }
 
-  bool relaxedGoalInCell(const Node& node) const {
+  // Does `cell` hold the node's relaxed goal point (goal, T)?
+  bool relaxedGoalIn(const Node& node, const Cell& cell) const {
     const VecX& g = node.points.back();
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      if (faceValue(p_, j, node.cell[j], g) < -kRowTolerance) return false;
+      if (faceValue(p_, j, cell[j], g) < -kRowTolerance) return false;
     }
     return true;
   }
 
   // Is (goal, T) in the cell for some T in the arrival window? Each face is
   // linear in T along the goal ray.
-  bool goalRayMeetsCell(const Node& node) const {
+  bool goalRayMeets(const Cell& cell) const {
     const int d = p_.dim;
     double lo = std::max(p_.t_start, p_.t_goal_min), hi = p_.horizon;
     if (p_.objective == ObjectiveType::kFixedTime) lo = hi = p_.final_time;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()) && lo <= hi; ++j) {
-      const SpaceTimeFace& f = p_.pieces[j].faces[node.cell[j]];
+      const SpaceTimeFace& f = p_.pieces[j].faces[cell[j]];
       const double c = f.a.head(d).dot(p_.goal) + f.b;  // c + a_t T >= 0
       const double at = f.a[d];
       if (at == 0.0) {
@@ -445,11 +490,12 @@ class Search {
   std::vector<int> movers(const Node& node, bool all) const {
     const VecX& zk = lastPoint(node);
     const VecX& g = node.points.back();
+    const Cell last = goalCell(node);
     std::vector<int> blocking;
     int first = -1;
     double first_s = kForever;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      if (faceValue(p_, j, node.cell[j], g) >= -kRowTolerance) continue;
+      if (faceValue(p_, j, last[j], g) >= -kRowTolerance) continue;
       blocking.push_back(j);
       const double s = entry(j, zk, g);
       if (s < first_s) {

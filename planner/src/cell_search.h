@@ -22,6 +22,10 @@ struct SearchLimits {
   /// The first round's keys g + w h; and among equal keys, newest first.
   double greedy_weight = 3.0;
   bool newest_first = false;
+  /// Cells from where a node ends: each piece by the face its last waypoint
+  /// is farthest outside of (true), or by the face that keeps the relaxed
+  /// segment to the goal farthest off it where one does (false).
+  bool located_faces = false;
 };
 
 enum class SearchStatus { kFound, kExhausted, kLimit };

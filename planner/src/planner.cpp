@@ -97,17 +97,21 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     return true;
   };
   // Rounds with doubling budgets, each searching afresh with another
-  // weight and tie order: which ordering finds a first plan fast varies
-  // from field to field, and the time to a first plan is heavy-tailed, so
-  // restarts cut the tail (as in SAT solvers). A round ends with a plan,
+  // weight, tie order and choice of cell faces (SearchLimits): which finds a
+  // first plan fast varies from field to field, and the time to a first
+  // plan is heavy-tailed, so restarts cut the tail (as in SAT solvers).
+  // Faces that keep the way to the goal open are the better start in most
+  // fields; where a block must be dodged they can shut the way out, which
+  // faces located at the waypoints keep open. A round ends with a plan,
   // with a proof that none exists (its search ran dry), or at its budget.
   internal::SearchResult r;
   long nodes = 0, lps = 0;
   for (int round = 0;; ++round) {
-    static constexpr struct { double weight; bool newest_first; } kRounds[] = {
-        {3.0, false}, {8.0, true}, {1.5, false}, {3.0, true}};
+    static constexpr struct { double weight; bool newest_first, located_faces; } kRounds[] = {
+        {3.0, false, false}, {8.0, true, true}, {1.5, false, false}, {3.0, true, true}};
     limits.greedy_weight = kRounds[round % 4].weight;
     limits.newest_first = kRounds[round % 4].newest_first;
+    limits.located_faces = kRounds[round % 4].located_faces;
     limits.first_plan_budget = kFirstRoundBudget << std::min(round, 40);
     if (limits.node_limit > 0) limits.node_limit = std::max(1L, options.node_limit - nodes);
     r = internal::searchCells(problem, limits, accept);

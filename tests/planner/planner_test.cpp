@@ -182,6 +182,27 @@ TEST(Planner, CrowdedFieldsNeedNoEnumerationOfFaces) {
   }
 }
 
+// Fields where a block comes at the robot (seed 52: it starts 0.17 m from a
+// box moving at it at 0.8 m/s): the faces
+// that keep the straight way to the goal open shut the way round the block,
+// so the search found nothing in 40 000 expansions; the rounds with faces
+// located at the waypoints (SearchLimits::located_faces) dodge it.
+TEST(Planner, DodgesABlockComingAtTheRobot) {
+  for (std::uint64_t seed : {52, 681, 875}) {
+    FieldOptions f;
+    f.seed = seed;
+    f.obstacles = 20;
+    f.safety_margin = 0.02;
+    const Scenario sc = generateField(f);
+    PlannerOptions o;
+    o.time_limit_s = 600.0;
+    o.node_limit = 3000;
+    const Plan p = plan(sc, o);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << sc.name << ": " << p.reason;
+    EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid) << sc.name;
+  }
+}
+
 TEST(Planner, Deterministic) {
   FieldOptions f;
   f.seed = 11;
