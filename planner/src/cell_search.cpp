@@ -118,7 +118,7 @@ class Search {
       }
       if (const char* why = limitReached()) return have_plan_ ? found() : stopped(why);
       if (improving_ && result_.nodes_expanded >= improve_budget) return found();
-      if (!have_plan_ && limits_.first_plan_budget > 0 && result_.nodes_expanded >= limits_.first_plan_budget) {
+      if (!have_plan_ && limits_.first_plan_budget > 0 && result_.lps_solved >= limits_.first_plan_budget) {
         return stopped(kBudgetSpent);
       }
       ++result_.nodes_expanded;

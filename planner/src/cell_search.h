@@ -17,7 +17,9 @@ struct SearchLimits {
   std::chrono::steady_clock::time_point deadline;
   long node_limit = 0;
   std::function<bool()> should_stop;
-  /// Expansions allowed before a first plan (0: no limit); then kLimit.
+  /// LPs allowed before a first plan (0: no limit); then kBudgetSpent. LPs
+  /// rather than expansions: an expansion that widens to every face of
+  /// every piece costs a hundred times the usual.
   long first_plan_budget = 0;
   /// The first round's keys g + w h; and among equal keys, newest first.
   double greedy_weight = 3.0;

@@ -19,9 +19,9 @@ namespace {
 // covered.
 constexpr double kPlanningSlack = 0.0;
 
-// Expansions the first search round may spend before a first plan; each
-// later round doubles it.
-constexpr long kFirstRoundBudget = 250;
+// LPs the first search round may solve before a first plan (about 250
+// expansions of a search that does not widen); each later round doubles it.
+constexpr long kFirstRoundBudget = 6000;
 
 // Drops repeated points and points in the middle of a straight space-time run.
 Trajectory simplify(const std::vector<VecX>& points, int dim) {
