@@ -45,12 +45,16 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
   auto x_col = [&](int i, int c) { return (i - 1) * z + c; };
   auto t_col = [&](int i) { return i == k + 1 ? col_T : (i - 1) * z + d; };
 
+  // Row buffers, reused (thousands of these LPs per plan).
+  std::vector<int> cols;
+  std::vector<double> vals;
+
   // Speed rows for segment i -> i+1 (i = 0..k; point k+1 is (goal, T)):
   //   dir . (x_{i+1} - x_i) - cap (t_{i+1} - t_i) <= 0
   for (int i = 0; i <= k; ++i) {
     for (const VecX& dir : p.speed.dirs) {
-      std::vector<int> cols;
-      std::vector<double> vals;
+      cols.clear();
+      vals.clear();
       double rhs = 0.0;
       for (int c = 0; c < d; ++c) {
         if (dir[c] == 0.0) continue;
@@ -78,14 +82,18 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
       lp.addRow(cols, vals, -inf, rhs);
     }
     // Time never runs backwards (implied by the per-axis rows, not by all).
-    if (i >= 1) lp.addRow({t_col(i + 1), t_col(i)}, {1.0, -1.0}, 0.0, inf);
+    if (i >= 1) {
+      cols.assign({t_col(i + 1), t_col(i)});
+      vals.assign({1.0, -1.0});
+      lp.addRow(cols, vals, 0.0, inf);
+    }
   }
   // Length rows: len_i >= dir . (x_{i+1} - x_i).
   if (by_length) {
     for (int i = 0; i <= k; ++i) {
       for (const VecX& dir : p.length_dirs) {
-        std::vector<int> cols{col_len + i};
-        std::vector<double> vals{1.0};
+        cols.assign({col_len + i});
+        vals.assign({1.0});
         double rhs = 0.0;
         for (int c = 0; c < d; ++c) {
           if (i + 1 <= k) {
@@ -110,8 +118,8 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
   SequenceLp out;
   auto addFaceRow = [&](const FaceRow& r) {
     const SpaceTimeFace& f = p.pieces[r.piece].faces[r.face];
-    std::vector<int> cols;
-    std::vector<double> vals;
+    cols.clear();
+    vals.clear();
     double rhs = -f.b;
     for (int c = 0; c < d; ++c) {
       if (f.a[c] == 0.0) continue;
