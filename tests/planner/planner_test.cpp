@@ -160,47 +160,38 @@ TEST(Planner, RandomFieldsPlansAreValid) {
   EXPECT_GE(solved, 25);
 }
 
-// Fields of `stplan stress` (20 moving boxes) where the robot meets a block
-// coming at it: with cells that kept whatever faces earlier moves left for
-// the pieces in the way, the search enumerated their combinations at one
-// space-time point and spent thousands of expansions without a plan
-// (seed 131: 4815 in 2 s). Cells that depend on where they end (normalize()
-// in cell_search.cpp) solve each in under 200.
+// The field `stplan stress` makes for `seed` (20 moving boxes, 0.02 m
+// margin) is solved within `node_limit` expansions, and the plan is valid.
+void expectSolvedWithin(std::uint64_t seed, long node_limit) {
+  FieldOptions f;
+  f.seed = seed;
+  f.obstacles = 20;
+  f.safety_margin = 0.02;
+  const Scenario sc = generateField(f);
+  PlannerOptions o;
+  o.time_limit_s = 600.0;
+  o.node_limit = node_limit;
+  const Plan p = plan(sc, o);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << sc.name << ": " << p.reason;
+  EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid) << sc.name;
+}
+
+// Fields where the robot meets crowds: with cells that kept whatever faces
+// earlier moves left for the pieces in the way, the search enumerated their
+// combinations at one space-time point and spent thousands of expansions
+// without a plan (seed 131: 4815 in 2 s). Cells that depend on where they
+// end (normalize() in cell_search.cpp) solve each in under 200.
 TEST(Planner, CrowdedFieldsNeedNoEnumerationOfFaces) {
-  for (std::uint64_t seed : {131, 541, 897, 945}) {
-    FieldOptions f;
-    f.seed = seed;
-    f.obstacles = 20;
-    f.safety_margin = 0.02;
-    const Scenario sc = generateField(f);
-    PlannerOptions o;
-    o.time_limit_s = 600.0;
-    o.node_limit = 2000;
-    const Plan p = plan(sc, o);
-    ASSERT_EQ(p.status, PlanStatus::kSolved) << sc.name << ": " << p.reason;
-    EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid) << sc.name;
-  }
+  for (std::uint64_t seed : {131, 541, 897, 945}) expectSolvedWithin(seed, 2000);
 }
 
 // Fields where a block comes at the robot (seed 52: it starts 0.17 m from a
-// box moving at it at 0.8 m/s): the faces
-// that keep the straight way to the goal open shut the way round the block,
-// so the search found nothing in 40 000 expansions; the rounds with faces
-// located at the waypoints (SearchLimits::located_faces) dodge it.
+// box moving at it at 0.8 m/s): the faces that keep the straight way to the
+// goal open shut the way round the block, so the search found nothing in
+// 40 000 expansions; the rounds with faces located at the waypoints
+// (SearchLimits::located_faces) dodge it.
 TEST(Planner, DodgesABlockComingAtTheRobot) {
-  for (std::uint64_t seed : {52, 681, 875}) {
-    FieldOptions f;
-    f.seed = seed;
-    f.obstacles = 20;
-    f.safety_margin = 0.02;
-    const Scenario sc = generateField(f);
-    PlannerOptions o;
-    o.time_limit_s = 600.0;
-    o.node_limit = 3000;
-    const Plan p = plan(sc, o);
-    ASSERT_EQ(p.status, PlanStatus::kSolved) << sc.name << ": " << p.reason;
-    EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid) << sc.name;
-  }
+  for (std::uint64_t seed : {52, 681, 875}) expectSolvedWithin(seed, 3000);
 }
 
 TEST(Planner, Deterministic) {
