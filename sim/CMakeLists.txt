@@ -17,4 +17,4 @@ target_include_directories(stplan_sim
   PRIVATE src)
 target_link_libraries(stplan_sim
   PUBLIC stplan_planner
-  PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
+  PRIVATE stplan_io box2d::box2d nlohmann_json::nlohmann_json)

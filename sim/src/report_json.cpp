@@ -1,8 +1,8 @@
 #include "stplan/sim/report_json.h"
 
-#include <cmath>
-
 #include <nlohmann/json.hpp>
+
+#include "stplan/io/validation_fields.h"
 
 namespace stplan::sim {
 
@@ -27,32 +27,14 @@ json event(const ContactEvent& e, bool with_kind) {
 
 std::string replayReportToJson(const planner::Scenario& scenario, const ReplayReport& r) {
   json j;
-  j["format"] = "stplan-validation/1";
-  j["scenario"] = scenario.name;
-  j["method"] = "box2d";
-  j["valid"] = r.valid;
-  j["collision_free"] = r.collision_free;
+  io::writeValidationHead(j, scenario, "box2d", r);
   json contacts = json::array();
   for (const ContactEvent& e : r.contacts) contacts.push_back(event(e, false));
   j["contacts"] = contacts;
   json events = json::array();
   for (const ContactEvent& e : r.events) events.push_back(event(e, true));
   j["contact_events"] = events;
-  if (std::isfinite(r.min_clearance)) {
-    j["min_clearance"] = r.min_clearance;
-    j["min_clearance_t"] = r.min_clearance_t;
-  } else {
-    j["min_clearance"] = nullptr;  // no obstacle at all
-    j["min_clearance_t"] = nullptr;
-  }
-  j["speed_ok"] = r.speed_ok;
-  j["reaches_goal"] = r.reaches_goal;
-  j["starts_at_start"] = r.starts_at_start;
-  j["time_ok"] = r.time_ok;
-  j["workspace_ok"] = r.workspace_ok;
-  j["objective_ok"] = r.objective_ok;
-  j["safe_at_goal"] = r.safe_at_goal;
-  j["problems"] = r.problems;
+  io::writeValidationChecks(j, r);
   j["dt"] = r.dt;
   j["steps"] = r.steps;
   j["t_begin"] = r.t_begin;
