@@ -24,6 +24,23 @@ TEST(PlanIo, RoundTrip) {
   EXPECT_EQ(planToJson(back), text);
 }
 
+// The writer keeps rows of numbers on one line by editing the text; names
+// and keys that look like such rows must come out as they went in (a
+// fuzz_plan finding: "l[0 0, ,0]ower_bound" was written "l[00, , 0]ower_bound").
+TEST(PlanIo, StringsThatLookLikeRowsAreWrittenAsTheyAre) {
+  planner::Plan plan;
+  plan.scenario = "field [1, 2] \"quoted [3 ,4]\"";
+  plan.status = planner::PlanStatus::kSolved;
+  plan.trajectory = test::traj({{0, 5, 0}, {4, 0, 2}});
+  plan.stats["l[0 0, ,0]ower_bound"] = 1.0;
+  const std::string text = planToJson(plan);
+  const planner::Plan back = parsePlan(text, 2);
+  EXPECT_EQ(back.scenario, plan.scenario);
+  EXPECT_EQ(back.stats.count("l[0 0, ,0]ower_bound"), 1u);
+  EXPECT_EQ(planToJson(back), text);
+  EXPECT_NE(text.find("[0.0, 5.0, 0.0]"), std::string::npos) << text;  // rows still on one line
+}
+
 TEST(PlanIo, RowsMustMatchTheDimension) {
   try {
     parsePlan(R"({"format": "stplan-plan/1", "status": "solved", "trajectory": [[0, 1, 2], [1, 2]]})", 2);

@@ -34,6 +34,14 @@ std::string dumpCompact(const ordered_json& value) {
   };
   std::size_t i = 0;
   while (i < text.size()) {
+    if (text[i] == '"') {
+      // A string (a key, a name) is copied as it is, brackets and all.
+      std::size_t j = i + 1;
+      while (j < text.size() && text[j] != '"') j += text[j] == '\\' ? 2 : 1;
+      out.append(text, i, j + 1 - i);
+      i = j + 1;
+      continue;
+    }
     if (text[i] == '[') {
       // Is everything up to the matching ']' numbers, commas and blanks?
       std::size_t j = i + 1;
