@@ -167,7 +167,7 @@ class Search {
   // up to it (the key minus the straight rest to the goal).
   double costSoFar(const Node& node) const {
     if (p_.objective == ObjectiveType::kMinTime) {
-      return node.depth == 0 ? p_.start[p_.dim] : node.points[node.depth - 1][p_.dim];
+      return lastPoint(node)[p_.dim];
     }
     const VecX& zk = lastPoint(node);
     double rest = 0.0;
@@ -290,14 +290,9 @@ class Search {
     const VecX& g = node.points.back();
     const bool located = limits_.located_faces && !exhaustive_;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      int face = node.cell[j];
-      if (!exhaustive_ && j != node.moved) {
-        face = locatedFace(j, zk);
-        if (!located) {
-          const int sep = separatingFace(j, zk, g);
-          if (sep >= 0) face = sep;
-        }
-      } else if (!located && faceValue(p_, j, face, g) < -kRowTolerance) {
+      const bool rechoose = !exhaustive_ && j != node.moved;
+      int face = rechoose ? locatedFace(j, zk) : node.cell[j];
+      if (!located && (rechoose || faceValue(p_, j, face, g) < -kRowTolerance)) {
         const int sep = separatingFace(j, zk, g);
         if (sep >= 0) face = sep;
       }
