@@ -11,8 +11,13 @@ add_library(stplan_planner
   src/dense_lp.cpp
   src/problem.cpp
   src/sequence_lp.cpp
+  src/segment_clip.cpp
   src/transition.cpp
   src/cell_search.cpp
+  src/lattice_search.cpp
+  src/path_cells.cpp
+  src/piece_boxes.cpp
+  src/reachable_set.cpp
   src/planner.cpp
   src/exact_milp.cpp
   src/lower_bound.cpp

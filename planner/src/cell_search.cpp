@@ -6,6 +6,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "segment_clip.h"
 #include "transition.h"
 
 namespace stplan::planner::internal {
@@ -79,6 +80,7 @@ class Search {
       if (open_.empty()) {
         if (have_plan_) return found();  // nothing left below the plan: optimal over the graph
         if (const char* why = limitReached()) return stopped(why);
+        if (budgetSpent()) return stopped(kBudgetSpent);
         if (exhaustive_) break;  // every simple cell path is explored: infeasible
         // Every useful move is explored: widen to the full neighbourhood of
         // the expanded cells, best first; then, before declaring
@@ -118,9 +120,7 @@ class Search {
       }
       if (const char* why = limitReached()) return have_plan_ ? found() : stopped(why);
       if (improving_ && result_.nodes_expanded >= improve_budget) return found();
-      if (!have_plan_ && limits_.first_plan_budget > 0 && result_.lps_solved >= limits_.first_plan_budget) {
-        return stopped(kBudgetSpent);
-      }
+      if (budgetSpent()) return stopped(kBudgetSpent);
       ++result_.nodes_expanded;
       expanded_.push_back(e.node);
       if (exhaustive_) {
@@ -145,6 +145,10 @@ class Search {
     result_.status = SearchStatus::kLimit;
     result_.reason = why;
     return result_;
+  }
+
+  bool budgetSpent() const {
+    return !have_plan_ && limits_.first_plan_budget > 0 && result_.lps_solved >= limits_.first_plan_budget;
   }
 
   double priority(double key, double g) const {
@@ -293,7 +297,7 @@ class Search {
       const bool rechoose = !exhaustive_ && j != node.moved;
       int face = rechoose ? locatedFace(j, zk) : node.cell[j];
       if (!located && (rechoose || faceValue(p_, j, face, g) < -kRowTolerance)) {
-        const int sep = separatingFace(j, zk, g);
+        const int sep = separatingFace(p_.pieces[j], zk, g);
         if (sep >= 0) face = sep;
       }
       if (face == node.cell[j]) continue;
@@ -313,7 +317,7 @@ class Search {
     Cell cell = node.cell;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
       if (faceValue(p_, j, cell[j], g) >= -kRowTolerance) continue;
-      const int sep = separatingFace(j, zk, g);
+      const int sep = separatingFace(p_.pieces[j], zk, g);
       if (sep >= 0) cell[j] = static_cast<std::uint16_t>(sep);
     }
     return cell;
@@ -325,22 +329,6 @@ class Search {
     int best = 0;
     for (int f = 1; f < static_cast<int>(faces.size()); ++f) {
       if (faces[f].eval(z) > faces[best].eval(z)) best = f;
-    }
-    return best;
-  }
-
-  // The face of piece j that keeps the segment a -> b farthest off it, or -1
-  // when no single face keeps it off.
-  int separatingFace(int j, const VecX& a, const VecX& b) const {
-    const auto& faces = p_.pieces[j].faces;
-    int best = -1;
-    double best_value = 0.0;
-    for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
-      const double v = std::min(faces[f].eval(a), faces[f].eval(b));
-      if (v >= 0.0 && (best < 0 || v > best_value)) {
-        best = f;
-        best_value = v;
-      }
     }
     return best;
   }
@@ -457,25 +445,6 @@ class Search {
     return true;
   }
 
-  // Where the segment a -> b first enters the open interior of piece j
-  // (Cyrus-Beck clipping); kInfinity when it stays out.
-  double entry(int j, const VecX& a, const VecX& b) const {
-    double lo = 0.0, hi = 1.0;
-    for (const SpaceTimeFace& f : p_.pieces[j].faces) {
-      const double ea = f.eval(a), eb = f.eval(b);  // inside: ea + s (eb - ea) < 0
-      const double slope = eb - ea;
-      if (slope == 0.0) {
-        if (ea >= 0.0) return kForever;
-      } else if (slope > 0.0) {
-        hi = std::min(hi, -ea / slope);
-      } else {
-        lo = std::max(lo, -ea / slope);
-      }
-      if (lo >= hi) return kForever;
-    }
-    return lo;
-  }
-
   // The pieces whose face a move changes. Going round one obstacle at a
   // time: the first piece the relaxed last segment runs into (or, when it
   // runs into none, every piece that no single face keeps off the segment),
@@ -492,7 +461,7 @@ class Search {
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
       if (faceValue(p_, j, last[j], g) >= -kRowTolerance) continue;
       blocking.push_back(j);
-      const double s = entry(j, zk, g);
+      const double s = segmentEntry(p_.pieces[j], zk, g, 0.0);
       if (s < first_s) {
         first_s = s;
         first = j;

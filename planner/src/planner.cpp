@@ -5,7 +5,10 @@
 
 #include "cell_search.h"
 #include "exact_milp.h"
+#include "lattice_search.h"
 #include "lower_bound.h"
+#include "path_cells.h"
+#include "reachable_set.h"
 #include "problem.h"
 #include "stplan/planner/checker.h"
 
@@ -22,6 +25,18 @@ constexpr double kPlanningSlack = 0.0;
 // LPs the first search round may solve before a first plan (about 250
 // expansions of a search that does not widen); each later round doubles it.
 constexpr long kFirstRoundBudget = 6000;
+
+// The lattice fallback runs after this many search rounds without a plan,
+// at these spacings (fractions of the workspace's largest side): coarse
+// first, then fine enough for the narrow gaps of a robot squeezed between
+// obstacles.
+constexpr int kRoundsBeforeLattice = 2;
+constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
+// Then the reachable-set bound looks for a proof that no motion exists, on
+// cells of this fraction of the largest side, within this many cell updates
+// (about 0.1 s).
+constexpr double kReachSpacing = 1.0 / 400;
+constexpr long kReachCellUpdates = 20'000'000;
 
 // Drops repeated points and points in the middle of a straight space-time run.
 Trajectory simplify(const std::vector<VecX>& points, int dim) {
@@ -41,6 +56,55 @@ Trajectory simplify(const std::vector<VecX>& points, int dim) {
     t.push_back(w);
   }
   return t;
+}
+
+// The workspace's largest side.
+double extent(const internal::Problem& p) {
+  double e = 0.0;
+  for (int c = 0; c < p.dim; ++c) e = std::max(e, p.ws_max[c] - p.ws_min[c]);
+  return e;
+}
+
+// A first plan from the space-time lattice, polished by the LP over the cells
+// along it (which keeps it valid: the lattice path is a feasible point of that
+// LP); kFound with the plan, or kLimit.
+internal::SearchResult latticePlan(const internal::Problem& problem, const internal::SearchLimits& limits,
+                                   const std::function<bool(const std::vector<VecX>&)>& accept,
+                                   long& states) {
+  internal::SearchResult r;
+  r.status = internal::SearchStatus::kLimit;
+  r.reason = "no plan on the lattice";
+  internal::LatticeLimits ll;
+  ll.deadline = limits.deadline;
+  ll.should_stop = limits.should_stop;
+  for (double fraction : kLatticeSpacings) {
+    internal::LatticePath path = internal::latticePath(problem, fraction * extent(problem), ll);
+    states += path.states;
+    if (path.points.empty()) continue;
+    const internal::PathCells along = internal::cellsAlong(problem, path.points);
+    if (!along.cells.empty()) {
+      std::vector<const internal::Cell*> cells;
+      for (const internal::Cell& c : along.cells) cells.push_back(&c);
+      const internal::SequenceLp lp = internal::solveSequenceLp(problem, problem.start, cells, {}, true);
+      r.lps_solved += lp.solves;
+      if (lp.feasible) {
+        std::vector<VecX> points{problem.start};
+        points.insert(points.end(), lp.points.begin(), lp.points.end());
+        if (accept(points)) {
+          r.status = internal::SearchStatus::kFound;
+          r.value = lp.value;
+          r.cells_in_sequence = static_cast<int>(cells.size());
+          return r;
+        }
+      }
+    }
+    if (accept(path.points)) {
+      r.status = internal::SearchStatus::kFound;
+      r.cells_in_sequence = static_cast<int>(path.points.size()) - 1;
+      return r;
+    }
+  }
+  return r;
 }
 
 }  // namespace
@@ -105,7 +169,7 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
   // faces located at the waypoints keep open. A round ends with a plan,
   // with a proof that none exists (its search ran dry), or at its budget.
   internal::SearchResult r;
-  long nodes = 0, lps = 0;
+  long nodes = 0, lps = 0, lattice_states = 0;
   for (int round = 0;; ++round) {
     static constexpr struct { double weight; bool newest_first, located_faces; } kRounds[] = {
         {3.0, false, false}, {8.0, true, true}, {1.5, false, false}, {3.0, true, true}};
@@ -118,9 +182,26 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     nodes += r.nodes_expanded;
     lps += r.lps_solved;
     if (r.status != internal::SearchStatus::kLimit || r.reason != internal::kBudgetSpent) break;
+    if (round + 1 == kRoundsBeforeLattice) {
+      const internal::SearchResult lattice = latticePlan(problem, limits, accept, lattice_states);
+      lps += lattice.lps_solved;
+      if (lattice.status == internal::SearchStatus::kFound) {
+        r = lattice;
+        break;
+      }
+      const internal::ReachResult reach =
+          internal::reachableSetEmpties(problem, kReachSpacing * extent(problem), sc.robot.vmax, kReachCellUpdates);
+      if (reach.empties) {
+        r.status = internal::SearchStatus::kExhausted;
+        r.reason = "no collision-free motion: by t = " + std::to_string(reach.time) +
+                   " s every position the robot can reach lies inside an obstacle";
+        break;
+      }
+    }
   }
   out.stats["nodes_expanded"] = static_cast<double>(nodes);
   out.stats["lps_solved"] = static_cast<double>(lps);
+  if (lattice_states > 0) out.stats["lattice_states"] = static_cast<double>(lattice_states);
   out.stats["plan_seconds"] = seconds();
   switch (r.status) {
     case internal::SearchStatus::kFound:
