@@ -516,8 +516,12 @@ class Search {
       const int faces = static_cast<int>(p_.pieces[j].faces.size());
       for (int f = 0; f < faces; ++f) {
         if (f == current || opposite(j, current, f) || !canMove(j, current, f)) continue;
-        ++result_.lps_solved;
-        if (!transitionPossible(p_, nodes_[id].cell, j, static_cast<std::uint16_t>(f))) continue;
+        // z_k lies in the node's cell: when face f keeps it off piece j too, it
+        // is a transition point, and no LP is needed to know one exists.
+        if (faceValue(p_, j, f, lastPoint(nodes_[id])) < 0.0) {
+          ++result_.lps_solved;
+          if (!transitionPossible(p_, nodes_[id].cell, j, static_cast<std::uint16_t>(f))) continue;
+        }
         Node child;
         child.parent = id;
         child.cell = nodes_[id].cell;

@@ -26,11 +26,13 @@ constexpr double kPlanningSlack = 0.0;
 // expansions of a search that does not widen); each later round doubles it.
 constexpr long kFirstRoundBudget = 6000;
 
-// The lattice fallback runs after this many search rounds without a plan,
+// The lattice fallback runs after this many search rounds without a plan
+// (after the first: on the 200-obstacle bench fields its polished plans beat
+// the later rounds' in time and gap),
 // at these spacings (fractions of the workspace's largest side): coarse
 // first, then fine enough for the narrow gaps of a robot squeezed between
 // obstacles.
-constexpr int kRoundsBeforeLattice = 2;
+constexpr int kRoundsBeforeLattice = 1;
 constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
 // Then the reachable-set bound looks for a proof that no motion exists, on
 // cells of this fraction of the largest side, within this many cell updates
@@ -208,8 +210,10 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
       out.status = PlanStatus::kSolved;
       out.trajectory = std::move(accepted);
       out.stats["cells_in_sequence"] = r.cells_in_sequence;
-      out.stats["first_plan_expansions"] = static_cast<double>(r.first_plan_expansions);
-      out.stats["first_plan_value"] = r.first_plan_value;
+      if (lattice_states == 0) {  // a lattice plan has no improving phase
+        out.stats["first_plan_expansions"] = static_cast<double>(r.first_plan_expansions);
+        out.stats["first_plan_value"] = r.first_plan_value;
+      }
       if (sc.objective.type == ObjectiveType::kMinTime) {
         // Not r.root_bound: its speed rows are the inner polygon and its goal
         // time the corner-cut inflation, so it can exceed a feasible arrival.
