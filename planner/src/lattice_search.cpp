@@ -20,8 +20,10 @@ namespace {
 constexpr double kClearance = 1e-9;
 // A bucket of the piece index spans this many lattice steps per axis and in time.
 constexpr int kBucketSteps = 16;
-// Weighted A*: a first plan fast rather than the lattice's best.
-constexpr double kGreedyWeight = 2.0;
+// Weighted A*, greedy: a first plan fast rather than the lattice's best (the
+// LP polishes it); with w = 2 the 3D scenario space3d.json, where the robot
+// waits 9 s at a wall, took over 2 million states, with 10 it takes 0.43 million.
+constexpr double kGreedyWeight = 10.0;
 // From this many time steps of travel away, the straight segment to the goal is tried.
 constexpr int kConnectSteps = 8;
 // Lattice coordinates are packed into 16 bits each.
@@ -35,11 +37,15 @@ struct State {
 
 struct Open {
   double prio;
+  double tie;  // straight-line distance to the goal
   std::int32_t step;
   std::int32_t id;
+  // Among equal keys (the per-axis limit makes many paths equally fast), the
+  // nearest to the goal as the crow flies, then the most advanced.
   bool operator<(const Open& o) const {
     if (prio != o.prio) return prio > o.prio;
-    return step < o.step;  // among equals the most advanced
+    if (tie != o.tie) return tie > o.tie;
+    return step < o.step;
   }
 };
 
@@ -74,7 +80,7 @@ class Lattice {
     const long max_step = std::min<long>(kMaxIndex, static_cast<long>((p_.horizon - p_.t_start) / dt_));
     states_.push_back({-1, 0, {0, 0, 0}});
     seen_.insert(pack(states_[0].at, 0));
-    open_.push({priority(0), 0, 0});
+    push(0);
     long pops = 0;
     while (!open_.empty()) {
       if ((++pops & 1023) == 0 && stop()) break;
@@ -115,7 +121,7 @@ class Lattice {
         if (!stepClear(z, zn, s.step)) continue;
         seen_.insert(key);
         states_.push_back(next);
-        open_.push({priority(states_.size() - 1), next.step, static_cast<std::int32_t>(states_.size() - 1)});
+        push(static_cast<int>(states_.size()) - 1);
       }
       if (static_cast<long>(states_.size()) >= limits_.max_states) break;
     }
@@ -158,10 +164,12 @@ class Lattice {
     return std::max(z[d_] + travel(z), t_lo_);
   }
 
-  double priority(std::size_t id) const {
+  void push(int id) {
     const VecX z = point(states_[id]);
     const double f = std::max(z[d_] + travel(z), t_lo_);
-    return z[d_] + kGreedyWeight * (f - z[d_]);
+    double dist = 0.0;
+    for (int c = 0; c < d_; ++c) dist += (p_.goal[c] - z[c]) * (p_.goal[c] - z[c]);
+    open_.push({z[d_] + kGreedyWeight * (f - z[d_]), dist, states_[id].step, id});
   }
 
   // Straight runs merged: the path's corners, from the start.

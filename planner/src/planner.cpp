@@ -35,10 +35,10 @@ constexpr long kFirstRoundBudget = 6000;
 constexpr int kRoundsBeforeLattice = 1;
 constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
 // Then the reachable-set bound looks for a proof that no motion exists, on
-// cells of this fraction of the largest side, within this many cell updates
-// (about 0.1 s).
+// cells of this fraction of the largest side, within this many cell and
+// piece updates (about 0.1 s).
 constexpr double kReachSpacing = 1.0 / 400;
-constexpr long kReachCellUpdates = 20'000'000;
+constexpr long kReachWork = 20'000'000;
 
 // Drops repeated points and points in the middle of a straight space-time run.
 Trajectory simplify(const std::vector<VecX>& points, int dim) {
@@ -192,7 +192,8 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
         break;
       }
       const internal::ReachResult reach =
-          internal::reachableSetEmpties(problem, kReachSpacing * extent(problem), sc.robot.vmax, kReachCellUpdates);
+          internal::reachableSetEmpties(problem, kReachSpacing * extent(problem), sc.robot.vmax,
+                                        kReachWork, limits.deadline);
       if (reach.empties) {
         r.status = internal::SearchStatus::kExhausted;
         r.reason = "no collision-free motion: by t = " + std::to_string(reach.time) +

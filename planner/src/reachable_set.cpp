@@ -19,7 +19,8 @@ constexpr long kMaxGridCells = 1L << 24;
 
 }  // namespace
 
-ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long max_cell_updates) {
+ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long max_work,
+                                std::chrono::steady_clock::time_point deadline) {
   ReachResult out;
   const int d = p.dim;
   if (!(h > 0.0) || !(vmax > 0.0)) return out;
@@ -43,7 +44,7 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
 
   const std::vector<PieceBox> boxes = pieceBoxes(p);
   const double dt = h / vmax;
-  long updates = 0;
+  long work = 0;
   VecX corner(d + 1);
   for (long step = 1;; ++step) {
     const double t = p.t_start + step * dt;
@@ -55,8 +56,8 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
       nhi[c] = std::min(count[c] - 1, hi[c] + 1);
       volume *= nhi[c] - nlo[c] + 1;
     }
-    updates += volume;
-    if (updates > max_cell_updates) return out;
+    work += volume + static_cast<long>(p.pieces.size());
+    if (work > max_work || std::chrono::steady_clock::now() > deadline) return out;
     // Grow by one cell per axis.
     std::array<int, 3> i{0, 0, 0};
     for (i[2] = nlo[2]; i[2] <= nhi[2]; ++i[2]) {

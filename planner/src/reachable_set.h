@@ -4,6 +4,8 @@
 // exhausting a cell graph of thousands of cells).
 #pragma once
 
+#include <chrono>
+
 #include "problem.h"
 
 namespace stplan::planner::internal {
@@ -18,7 +20,9 @@ struct ReachResult {
 /// each step grows the set by one cell per axis and drops the cells that
 /// some piece's open interior holds entirely at the new time. Sound: a
 /// cell is dropped only when no point of it is free, so the true reachable
-/// set stays inside. Gives up (empties = false) after `max_cell_updates`.
-ReachResult reachableSetEmpties(const Problem& problem, double spacing, double vmax, long max_cell_updates);
+/// set stays inside. Gives up (empties = false) after `max_work` cell and
+/// piece updates or at `deadline`.
+ReachResult reachableSetEmpties(const Problem& problem, double spacing, double vmax, long max_work,
+                                std::chrono::steady_clock::time_point deadline);
 
 }  // namespace stplan::planner::internal

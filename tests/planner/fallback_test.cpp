@@ -41,6 +41,10 @@ internal::Problem problemOf(const Scenario& sc) {
   return p;
 }
 
+std::chrono::steady_clock::time_point inAMinute() {
+  return std::chrono::steady_clock::now() + std::chrono::minutes(1);
+}
+
 internal::LatticeLimits unlimited() {
   internal::LatticeLimits l;
   l.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
@@ -49,13 +53,41 @@ internal::LatticeLimits unlimited() {
 
 Trajectory toTrajectory(const std::vector<VecX>& points) {
   Trajectory t;
-  for (const VecX& z : points) t.push_back({z[2], z.head(2)});
+  for (const VecX& z : points) {
+    const int d = static_cast<int>(z.size()) - 1;
+    t.push_back({z[d], z.head(d)});
+  }
   return t;
 }
 
+// The lattice path, then the LP over the cells along it: both valid, the
+// LP no worse (`value_of_path`: the path's objective value).
+void expectLatticePlan(const Scenario& sc, double spacing, double value_of_path(const std::vector<VecX>&)) {
+  const internal::Problem p = problemOf(sc);
+  internal::LatticePath path = internal::latticePath(p, spacing, unlimited());
+  ASSERT_FALSE(path.points.empty()) << sc.name << " norm " << static_cast<int>(sc.robot.speed_norm)
+                                    << " objective " << static_cast<int>(sc.objective.type) << " states " << path.states;
+  EXPECT_TRUE(checkTrajectory(sc, toTrajectory(path.points)).valid) << sc.name;
+  const double path_value = value_of_path(path.points);
+  const internal::PathCells along = internal::cellsAlong(p, path.points);
+  ASSERT_FALSE(along.cells.empty()) << sc.name;
+  ASSERT_EQ(along.cells.size() + 1, path.points.size());
+  EXPECT_TRUE(checkTrajectory(sc, toTrajectory(path.points)).valid) << sc.name;  // merged, still valid
+  std::vector<const internal::Cell*> cells;
+  for (const internal::Cell& c : along.cells) cells.push_back(&c);
+  const internal::SequenceLp lp = internal::solveSequenceLp(p, p.start, cells, {}, true);
+  ASSERT_TRUE(lp.feasible) << sc.name;
+  EXPECT_LE(lp.value, path_value + 1e-9) << sc.name;
+  std::vector<VecX> polished{p.start};
+  polished.insert(polished.end(), lp.points.begin(), lp.points.end());
+  EXPECT_TRUE(checkTrajectory(sc, toTrajectory(polished)).valid) << sc.name;
+}
+
+double arrivalOf(const std::vector<VecX>& points) { return points.back()[points.back().size() - 1]; }
+
 TEST(ReachableSet, EmptiesWhenAWallPushesTheRobotIntoTheSide) {
   const internal::Problem p = problemOf(sweepingWall(false));
-  const internal::ReachResult r = internal::reachableSetEmpties(p, 0.05, 1.0, 50'000'000);
+  const internal::ReachResult r = internal::reachableSetEmpties(p, 0.05, 1.0, 50'000'000, inAMinute());
   ASSERT_TRUE(r.empties);
   // The wall's left face reaches x = 0 at 2/3 s; the grid's cells lag by a step or two.
   EXPECT_GE(r.time, 2.0 / 3.0);
@@ -64,7 +96,7 @@ TEST(ReachableSet, EmptiesWhenAWallPushesTheRobotIntoTheSide) {
 
 TEST(ReachableSet, StaysOpenWhereTheRobotCanSlipPast) {
   const internal::Problem p = problemOf(sweepingWall(true));
-  EXPECT_FALSE(internal::reachableSetEmpties(p, 0.05, 1.0, 5'000'000).empties);
+  EXPECT_FALSE(internal::reachableSetEmpties(p, 0.05, 1.0, 5'000'000, inAMinute()).empties);
 }
 
 // Sound: wherever a plan exists, the bound never claims there is none.
@@ -82,31 +114,30 @@ TEST(ReachableSet, NeverEmptiesWhereAPlanExists) {
     if (plan(sc, o).status != PlanStatus::kSolved) continue;
     ++solved;
     const internal::Problem p = problemOf(sc);
-    EXPECT_FALSE(internal::reachableSetEmpties(p, 10.0 / 400, 1.0, 2'000'000).empties) << sc.name;
+    EXPECT_FALSE(internal::reachableSetEmpties(p, 10.0 / 400, 1.0, 2'000'000, inAMinute()).empties) << sc.name;
   }
   EXPECT_GE(solved, 25);
 }
 
 TEST(Lattice, SlipsPastTheWallAndTheCellsAlongItImproveThePath) {
-  const Scenario sc = sweepingWall(true);
-  const internal::Problem p = problemOf(sc);
-  internal::LatticePath path = internal::latticePath(p, 0.1, unlimited());
-  ASSERT_FALSE(path.points.empty());
-  EXPECT_TRUE(checkTrajectory(sc, toTrajectory(path.points)).valid);
-  const double lattice_arrival = path.points.back()[2];
+  expectLatticePlan(sweepingWall(true), 0.1, arrivalOf);
+}
 
-  const internal::PathCells along = internal::cellsAlong(p, path.points);
-  ASSERT_FALSE(along.cells.empty());
-  ASSERT_EQ(along.cells.size() + 1, path.points.size());
-  EXPECT_TRUE(checkTrajectory(sc, toTrajectory(path.points)).valid);  // merged, still valid
-  std::vector<const internal::Cell*> cells;
-  for (const internal::Cell& c : along.cells) cells.push_back(&c);
-  const internal::SequenceLp lp = internal::solveSequenceLp(p, p.start, cells, {}, true);
-  ASSERT_TRUE(lp.feasible);
-  EXPECT_LE(lp.value, lattice_arrival + 1e-9);
-  std::vector<VecX> polished{p.start};
-  polished.insert(polished.end(), lp.points.begin(), lp.points.end());
-  EXPECT_TRUE(checkTrajectory(sc, toTrajectory(polished)).valid);
+// The same code for the other norms, objectives and 3D.
+TEST(Lattice, PlansUnderTheEuclideanLimitWithAFixedArrivalAndIn3D) {
+  Scenario euclid = sweepingWall(true);
+  euclid.robot.speed_norm = SpeedNorm::kTwo;
+  expectLatticePlan(euclid, 0.1, arrivalOf);
+
+  Scenario fixed = sweepingWall(true);
+  fixed.objective.type = ObjectiveType::kFixedTime;
+  fixed.objective.final_time = 30.0;
+  expectLatticePlan(fixed, 0.1, [](const std::vector<VecX>& z) {
+    EXPECT_DOUBLE_EQ(arrivalOf(z), 30.0);
+    return kForever;  // the LP minimises length here: the fixed arrival is what is checked
+  });
+
+  expectLatticePlan(io::readScenarioFile(test::sourcePath("scenarios/space3d.json")), 0.1, arrivalOf);
 }
 
 TEST(Lattice, FindsNothingWhereTheWallLeavesNoWay) {
