@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "piece_boxes.h"
@@ -14,6 +15,9 @@ namespace {
 // A cell is dropped only when its corners are this far (face value, m)
 // inside one piece: the closed cell then lies in the open interior.
 constexpr double kInsideMargin = 1e-9;
+// A cell that no single piece holds is halved per axis this many times to
+// see whether the pieces together (and the outside of the workspace) do.
+constexpr int kMaxSplitDepth = 3;
 // Dense grids beyond this many cells are not attempted.
 constexpr long kMaxGridCells = 1L << 24;
 
@@ -45,7 +49,48 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
   const std::vector<PieceBox> boxes = pieceBoxes(p);
   const double dt = h / vmax;
   long work = 0;
+  std::vector<std::pair<long, int>> touched;  // (cell, piece whose box meets it)
+  std::vector<int> pieces;
+  VecX lo_x(d), hi_x(d);
+  auto cellBox = [&](const std::array<int, 3>& i, VecX& a, VecX& b) {
+    for (int c = 0; c < d; ++c) {
+      a[c] = p.start[c] + (i[c] + first[c] - 0.5) * h;
+      b[c] = a[c] + h;
+    }
+  };
+  // Does piece j hold the box [a, b] at time t (every corner inside by the margin)?
   VecX corner(d + 1);
+  auto holds = [&](const SpaceTimeObstacle& piece, const VecX& a, const VecX& b, double t) {
+    corner[d] = t;
+    for (int m = 0; m < (1 << d); ++m) {
+      for (int c = 0; c < d; ++c) corner[c] = (m >> c) & 1 ? b[c] : a[c];
+      for (const SpaceTimeFace& f : piece.faces) {
+        if (f.eval(corner) > -kInsideMargin) return false;
+      }
+    }
+    return true;
+  };
+  // Is every point of [a, b] outside the workspace or inside one of `pieces`?
+  std::function<bool(const VecX&, const VecX&, const std::vector<int>&, double, int)> covered =
+      [&](const VecX& a, const VecX& b, const std::vector<int>& js, double t, int depth) {
+        for (int c = 0; c < d; ++c) {
+          if (b[c] < p.ws_min[c] || a[c] > p.ws_max[c]) return true;
+        }
+        for (int j : js) {
+          if (holds(p.pieces[j], a, b, t)) return true;
+        }
+        if (depth == kMaxSplitDepth) return false;
+        VecX ca(d), cb(d);
+        for (int m = 0; m < (1 << d); ++m) {
+          for (int c = 0; c < d; ++c) {
+            const double mid = 0.5 * (a[c] + b[c]);
+            ca[c] = (m >> c) & 1 ? mid : a[c];
+            cb[c] = (m >> c) & 1 ? b[c] : mid;
+          }
+          if (!covered(ca, cb, js, t, depth + 1)) return false;
+        }
+        return true;
+      };
   for (long step = 1;; ++step) {
     const double t = p.t_start + step * dt;
     if (t > p.horizon) return out;
@@ -76,8 +121,11 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
         }
       }
     }
-    // Drop the cells some piece holds entirely at t.
-    corner[d] = t;
+    // Drop the cells that some piece holds entirely at t; the cells the
+    // pieces only meet are tried again in parts, each of which one piece or
+    // the outside of the workspace must hold (two obstacles that close a gap
+    // inside one cell).
+    touched.clear();
     for (std::size_t j = 0; j < p.pieces.size(); ++j) {
       const SpaceTimeObstacle& piece = p.pieces[j];
       if (t <= piece.t0 || t >= piece.t1) continue;
@@ -85,33 +133,35 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
       bool meets = true;
       for (int c = 0; c < d && meets; ++c) {
         const double shift = piece.velocity[c] * (t - piece.t0);
-        // Cells wholly inside the box: start + (i -+ 1/2) h within [lo, hi].
-        a[c] = std::max(nlo[c], static_cast<int>(std::ceil((boxes[j].lo[c] + shift - p.start[c]) / h + 0.5)) - first[c]);
-        b[c] = std::min(nhi[c], static_cast<int>(std::floor((boxes[j].hi[c] + shift - p.start[c]) / h - 0.5)) - first[c]);
+        // Cells meeting the box: start + (i -+ 1/2) h overlaps [lo, hi].
+        a[c] = std::max(nlo[c], static_cast<int>(std::ceil((boxes[j].lo[c] + shift - p.start[c]) / h - 0.5)) - first[c]);
+        b[c] = std::min(nhi[c], static_cast<int>(std::floor((boxes[j].hi[c] + shift - p.start[c]) / h + 0.5)) - first[c]);
         meets = a[c] <= b[c];
       }
       if (!meets) continue;
       for (i[2] = a[2]; i[2] <= b[2]; ++i[2]) {
         for (i[1] = a[1]; i[1] <= b[1]; ++i[1]) {
           for (i[0] = a[0]; i[0] <= b[0]; ++i[0]) {
-            std::uint8_t& cell = next[index(i)];
-            if (!cell) continue;
-            bool inside = true;
-            for (int m = 0; m < (1 << d) && inside; ++m) {
-              for (int c = 0; c < d; ++c) {
-                corner[c] = p.start[c] + (i[c] + first[c] + ((m >> c) & 1 ? 0.5 : -0.5)) * h;
-              }
-              for (const SpaceTimeFace& f : piece.faces) {
-                if (f.eval(corner) > -kInsideMargin) {
-                  inside = false;
-                  break;
-                }
-              }
-            }
-            if (inside) cell = 0;
+            const long k = index(i);
+            if (!next[k]) continue;
+            cellBox(i, lo_x, hi_x);
+            if (holds(piece, lo_x, hi_x, t)) next[k] = 0;
+            else touched.push_back({k, static_cast<int>(j)});
           }
         }
       }
+    }
+    std::sort(touched.begin(), touched.end());
+    for (std::size_t q = 0; q < touched.size();) {
+      std::size_t e = q;
+      pieces.clear();
+      for (; e < touched.size() && touched[e].first == touched[q].first; ++e) pieces.push_back(touched[e].second);
+      const long k = touched[q].first;
+      q = e;
+      if (!next[k]) continue;
+      for (int c = 0; c < 3; ++c) i[c] = static_cast<int>(c == 0 ? k % count[0] : c == 1 ? (k / count[0]) % count[1] : k / (static_cast<long>(count[0]) * count[1]));
+      cellBox(i, lo_x, hi_x);
+      if (covered(lo_x, hi_x, pieces, t, 0)) next[k] = 0;
     }
     // The new set and its bounding box.
     bool empty = true;

@@ -94,6 +94,25 @@ TEST(ReachableSet, EmptiesWhenAWallPushesTheRobotIntoTheSide) {
   EXPECT_LE(r.time, 2.0 / 3.0 + 0.2);
 }
 
+// Two walls close on the robot from both sides and stop overlapping by
+// 2 cm inside the grid cell that holds the start (cells centred on it):
+// neither holds that cell alone; its halves, one each, do.
+TEST(ReachableSet, EmptiesWhenTwoObstaclesCloseAGapInsideOneCell) {
+  std::string text = scenario2d(R"([
+      {"id": "L", "shape": {"type": "box", "center": [3, 5], "half_extents": [1, 6]},
+       "motion": [{"duration": 0.505, "velocity": [2, 0]}]},
+      {"id": "R", "shape": {"type": "box", "center": [7, 5], "half_extents": [1, 6]},
+       "motion": [{"duration": 0.505, "velocity": [-2, 0]}]}])",
+                                "", "[5, 5]", "[9, 9]");
+  const std::string wide = R"("min": [-20, -20], "max": [20, 20])";
+  text.replace(text.find(wide), wide.size(), R"("min": [0, 0], "max": [10, 10])");
+  const internal::Problem p = problemOf(io::parseScenario(text));
+  const internal::ReachResult r = internal::reachableSetEmpties(p, 0.05, 1.0, 50'000'000, inAMinute());
+  ASSERT_TRUE(r.empties);
+  EXPECT_GE(r.time, 0.5);
+  EXPECT_LE(r.time, 0.6);
+}
+
 TEST(ReachableSet, StaysOpenWhereTheRobotCanSlipPast) {
   const internal::Problem p = problemOf(sweepingWall(true));
   EXPECT_FALSE(internal::reachableSetEmpties(p, 0.05, 1.0, 5'000'000, inAMinute()).empties);
