@@ -166,8 +166,9 @@ TEST(Lattice, FindsNothingWhereTheWallLeavesNoWay) {
   EXPECT_GT(path.states, 0);
 }
 
-// The bench's 200-obstacle fields (bench/planner_bench.cpp --suite scaling).
-Scenario scalingField(std::uint64_t seed) {
+// The bench's 200-obstacle field `seed` (bench/planner_bench.cpp --suite
+// scaling), planned with a minute's limit.
+Plan planScalingField(std::uint64_t seed, Scenario& sc) {
   FieldOptions f;
   f.seed = seed;
   f.obstacles = 200;
@@ -175,17 +176,18 @@ Scenario scalingField(std::uint64_t seed) {
   f.polygons = true;
   f.speed_ratio = 2.0;
   f.workspace = 20.0;
-  return generateField(f);
+  sc = generateField(f);
+  PlannerOptions o;
+  o.time_limit_s = 60.0;
+  return plan(sc, o);
 }
 
 // Seed 5002 squeezes the robot between two obstacles at the start: the cell
 // search spent 30 s among thousands of cells at three space-time points
 // near the start; the lattice slips through.
 TEST(Planner, LatticeFindsTheWayOutOfASqueezeAtTheStart) {
-  const Scenario sc = scalingField(5002);
-  PlannerOptions o;
-  o.time_limit_s = 60.0;
-  const Plan p = plan(sc, o);
+  Scenario sc;
+  const Plan p = planScalingField(5002, sc);
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
   EXPECT_GT(p.stats.at("lattice_states"), 0.0);
   EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid);
@@ -194,10 +196,8 @@ TEST(Planner, LatticeFindsTheWayOutOfASqueezeAtTheStart) {
 // Seed 5026 crushes the robot within 0.2 s of the start: no cell search
 // proves that in 60 s; the reachable-set bound does at once.
 TEST(Planner, ProvesACrushAtTheStartInfeasible) {
-  const Scenario sc = scalingField(5026);
-  PlannerOptions o;
-  o.time_limit_s = 60.0;
-  const Plan p = plan(sc, o);
+  Scenario sc;
+  const Plan p = planScalingField(5026, sc);
   EXPECT_EQ(p.status, PlanStatus::kInfeasible) << p.reason;
   EXPECT_NE(p.reason.find("every position the robot can reach"), std::string::npos) << p.reason;
 }
