@@ -550,7 +550,12 @@ DenseLp::Status DenseLp::solve() {
     initialized_ = true;
   }
   state_.resize(n_ + numRows(), -1);
-  for (int k = static_cast<int>(weight_.size()); k < n_ + numRows(); ++k) weight_.push_back(exactWeight(k));
+  // Rows new to the basis get their exact weights; on the starting basis (no
+  // rows in it) that is 1 for every row, without the O(n nnz) products.
+  const bool rows_in_basis = std::any_of(basis_.begin(), basis_.end(), [&](int id) { return (id >> 1) >= n_; });
+  for (int k = static_cast<int>(weight_.size()); k < n_ + numRows(); ++k) {
+    weight_.push_back(rows_in_basis ? exactWeight(k) : 1.0);
+  }
   recomputeActivities();
   const long cap = 50 + 10L * (n_ + numRows());
   for (;;) {
