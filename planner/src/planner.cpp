@@ -35,9 +35,9 @@ constexpr long kFirstRoundBudget = 6000;
 constexpr int kRoundsBeforeLattice = 1;
 constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
 // Then the reachable-set bound looks for a proof that no motion exists, on
-// cells of this fraction of the largest side, within this many cell and
-// piece updates (about 0.1 s).
-constexpr double kReachSpacing = 1.0 / 400;
+// cells of this fraction of the largest side (2D, 3D: a grid of 160 000 or
+// 8 million cells), within this many cell and piece updates (about 0.1 s).
+constexpr double kReachSpacing[] = {1.0 / 400, 1.0 / 200};
 constexpr long kReachWork = 20'000'000;
 
 // Drops repeated points and points in the middle of a straight space-time run.
@@ -192,7 +192,7 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
         break;
       }
       const internal::ReachResult reach =
-          internal::reachableSetEmpties(problem, kReachSpacing * extent(problem), sc.robot.vmax,
+          internal::reachableSetEmpties(problem, kReachSpacing[sc.dim() - 2] * extent(problem), sc.robot.vmax,
                                         kReachWork, limits.deadline);
       if (reach.empties) {
         r.status = internal::SearchStatus::kExhausted;

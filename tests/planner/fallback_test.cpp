@@ -94,6 +94,19 @@ TEST(ReachableSet, EmptiesWhenAWallPushesTheRobotIntoTheSide) {
   EXPECT_LE(r.time, 2.0 / 3.0 + 0.2);
 }
 
+TEST(ReachableSet, EmptiesWhenAWallPushesTheRobotIntoTheSideIn3D) {
+  const Scenario sc = io::parseScenario(R"({"format": "stplan-scenario/1", "name": "wall3d",
+    "workspace": {"min": [0, 0, 0], "max": [10, 10, 10]},
+    "robot": {"start": [0.5, 5, 5], "goal": [9, 9, 9], "vmax": 1.0},
+    "obstacles": [{"id": "W", "shape": {"type": "box", "center": [3, 5, 5], "half_extents": [1, 6, 6]},
+                   "motion": [{"duration": 10, "velocity": [-3, 0, 0]}]}]})");
+  const internal::Problem p = problemOf(sc);
+  const internal::ReachResult r = internal::reachableSetEmpties(p, 0.1, 1.0, 50'000'000, inAMinute());
+  ASSERT_TRUE(r.empties);
+  EXPECT_GE(r.time, 2.0 / 3.0);
+  EXPECT_LE(r.time, 2.0 / 3.0 + 0.3);
+}
+
 // Two walls close on the robot from both sides and stop overlapping by
 // 2 cm inside the grid cell that holds the start (cells centred on it):
 // neither holds that cell alone; its halves, one each, do.
