@@ -73,9 +73,14 @@ class Search {
       return result_;
     }
     result_.root_bound = root.key;
+    long improve_budget = 0;
+    if (limits_.incumbent < kForever) {
+      have_plan_ = improving_ = true;
+      result_.value = limits_.incumbent;
+      improve_budget = kImproveExpansionsMin;
+    }
     push(std::move(root));
 
-    long improve_budget = 0;
     while (true) {
       if (open_.empty()) {
         if (have_plan_) return found();  // nothing left below the plan: optimal over the graph

@@ -28,6 +28,11 @@ struct SearchLimits {
   /// is farthest outside of (true), or by the face that keeps the relaxed
   /// segment to the goal farthest off it where one does (false).
   bool located_faces = false;
+  /// The objective of a plan found otherwise (the lattice fallback): the
+  /// search then only improves on it, with plain A* keys for the improving
+  /// phase's budget, and returns kFound without points if it finds nothing
+  /// better.
+  double incumbent = kForever;
 };
 
 enum class SearchStatus { kFound, kExhausted, kLimit };

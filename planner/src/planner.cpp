@@ -102,6 +102,7 @@ internal::SearchResult latticePlan(const internal::Problem& problem, const inter
     }
     if (accept(path.points)) {
       r.status = internal::SearchStatus::kFound;
+      r.value = kForever;  // not an LP's objective: nothing to improve on
       r.cells_in_sequence = static_cast<int>(path.points.size()) - 1;
       return r;
     }
@@ -189,6 +190,16 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
       lps += lattice.lps_solved;
       if (lattice.status == internal::SearchStatus::kFound) {
         r = lattice;
+        if (lattice.value < kForever) {
+          // The cell search's improving phase, pruned by the lattice plan.
+          internal::SearchLimits better = limits;
+          better.first_plan_budget = 0;
+          better.incumbent = lattice.value;
+          const internal::SearchResult improved = internal::searchCells(problem, better, accept);
+          nodes += improved.nodes_expanded;
+          lps += improved.lps_solved;
+          if (improved.status == internal::SearchStatus::kFound && !improved.points.empty()) r = improved;
+        }
         break;
       }
       const internal::ReachResult reach =

@@ -3,6 +3,7 @@
 // that no motion exists), and the cells along a given path.
 #include <gtest/gtest.h>
 
+#include "cell_search.h"
 #include "lattice_search.h"
 #include "path_cells.h"
 #include "problem.h"
@@ -177,6 +178,29 @@ TEST(Lattice, FindsNothingWhereTheWallLeavesNoWay) {
   const internal::LatticePath path = internal::latticePath(p, 0.1, unlimited());
   EXPECT_TRUE(path.points.empty());
   EXPECT_GT(path.states, 0);
+}
+
+// The lattice plan is handed to the cell search as an incumbent: it returns
+// a better plan, or none (kFound without points) when it finds none.
+TEST(CellSearch, ImprovesOnAnIncumbentOrReturnsNoPlan) {
+  Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/figure4.json"));
+  sc.robot.vmax = 1.5;  // the plan: 4.00 s
+  const internal::Problem p = problemOf(sc);
+  internal::SearchLimits limits;
+  limits.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  auto accept = [&](const std::vector<VecX>& z) { return checkTrajectory(sc, toTrajectory(z)).valid; };
+
+  limits.incumbent = 4.5;
+  const internal::SearchResult better = internal::searchCells(p, limits, accept);
+  ASSERT_EQ(better.status, internal::SearchStatus::kFound);
+  ASSERT_FALSE(better.points.empty());
+  EXPECT_LT(better.value, 4.5);
+  EXPECT_NEAR(better.points.back()[2], better.value, 1e-9);
+
+  limits.incumbent = 3.9;  // below the 4 s optimum (goal uncovered at t = 4 s)
+  const internal::SearchResult none = internal::searchCells(p, limits, accept);
+  EXPECT_EQ(none.status, internal::SearchStatus::kFound);
+  EXPECT_TRUE(none.points.empty());
 }
 
 // The bench's 200-obstacle field `seed` (bench/planner_bench.cpp --suite
