@@ -35,9 +35,13 @@ constexpr long kFirstRoundBudget = 6000;
 constexpr int kRoundsBeforeLattice = 1;
 constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
 // Then the reachable-set bound looks for a proof that no motion exists, on
-// cells of this fraction of the largest side (2D, 3D: a grid of 160 000 or
-// 8 million cells), within this many cell and piece updates (about 0.1 s).
-constexpr double kReachSpacing[] = {1.0 / 400, 1.0 / 200};
+// cells of these fractions of the largest side: fine first (a trapped robot
+// keeps the set small, so the fine grid is cheap then, and a disc robot's
+// traps are narrow: three fields of stress --radius 0.3 needed 1/1600),
+// then coarse (a trap that lasts long), each within this many cell and
+// piece updates (up to about 0.3 s). In 3D one grid of 8 million cells.
+constexpr double kReachSpacings2d[] = {1.0 / 1600, 1.0 / 400};
+constexpr double kReachSpacing3d = 1.0 / 200;
 constexpr long kReachWork = 20'000'000;
 
 // Drops repeated points and points in the middle of a straight space-time run.
@@ -202,9 +206,13 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
         }
         break;
       }
-      const internal::ReachResult reach =
-          internal::reachableSetEmpties(problem, kReachSpacing[sc.dim() - 2] * extent(problem), sc.robot.vmax,
-                                        kReachWork, limits.deadline);
+      internal::ReachResult reach;
+      for (double fraction : sc.dim() == 2 ? std::vector<double>(std::begin(kReachSpacings2d), std::end(kReachSpacings2d))
+                                           : std::vector<double>{kReachSpacing3d}) {
+        reach = internal::reachableSetEmpties(problem, fraction * extent(problem), sc.robot.vmax, kReachWork,
+                                              limits.deadline);
+        if (reach.empties) break;
+      }
       if (reach.empties) {
         r.status = internal::SearchStatus::kExhausted;
         r.reason = "no collision-free motion: by t = " + std::to_string(reach.time) +
