@@ -141,13 +141,16 @@ TEST(ReachableSet, NeverEmptiesWhereAPlanExists) {
     f.obstacles = 30;
     f.speed_ratio = 2.0;
     f.polygons = true;
+    f.radius = seed % 2 ? 0.2 : 0.0;  // grown pieces with corner cuts too
     const Scenario sc = generateField(f);
     PlannerOptions o;
     o.time_limit_s = 60.0;
     if (plan(sc, o).status != PlanStatus::kSolved) continue;
     ++solved;
     const internal::Problem p = problemOf(sc);
-    EXPECT_FALSE(internal::reachableSetEmpties(p, 10.0 / 400, 1.0, 2'000'000, inAMinute()).empties) << sc.name;
+    for (double spacing : {10.0 / 400, 10.0 / 1600}) {
+      EXPECT_FALSE(internal::reachableSetEmpties(p, spacing, 1.0, 2'000'000, inAMinute()).empties) << sc.name;
+    }
   }
   EXPECT_GE(solved, 25);
 }
