@@ -119,6 +119,13 @@ int main(int argc, char** argv) {
               "invalid");
   const bool paper = suite == "all" || suite == "paper", scaling = suite == "all" || suite == "scaling";
 
+  {
+    // Warm-up (page faults, the allocator's first growth), not measured: the
+    // first row otherwise ran up to 60 % slow.
+    planner::FieldOptions warm;
+    warm.obstacles = 20;
+    for (int i = 0; i < 5; ++i) planner::plan(planner::generateField(warm));
+  }
   if (paper) {
     try {
       const planner::Scenario fig = io::readScenarioFile(scenarios + "/figure4.json");
