@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "cell_search.h"
 #include "exact_milp.h"
@@ -26,13 +27,12 @@ constexpr double kPlanningSlack = 0.0;
 // expansions of a search that does not widen); each later round doubles it.
 constexpr long kFirstRoundBudget = 6000;
 
-// The lattice fallback runs after this many search rounds without a plan
-// (after the first: on the 200-obstacle bench fields its polished plans beat
-// the later rounds' in time and gap),
-// at these spacings (fractions of the workspace's largest side): coarse
-// first, then fine enough for the narrow gaps of a robot squeezed between
-// obstacles.
-constexpr int kRoundsBeforeLattice = 1;
+// The fallbacks run after this many search rounds without a plan (after the
+// first: on the 200-obstacle bench fields the lattice's polished plans beat
+// the later rounds' in time and gap). The lattice's spacings, as fractions
+// of the workspace's largest side: coarse first, then fine enough for the
+// narrow gaps of a robot squeezed between obstacles.
+constexpr int kRoundsBeforeFallbacks = 1;
 constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
 // Then the reachable-set bound looks for a proof that no motion exists, on
 // cells of these fractions of the largest side: fine first (a trapped robot
@@ -114,6 +114,46 @@ internal::SearchResult latticePlan(const internal::Problem& problem, const inter
   return r;
 }
 
+struct Counts {
+  long nodes = 0, lps = 0, lattice_states = 0;
+};
+
+// Where the first search round found no plan: a plan from the lattice, then
+// improved by the cell search's improving phase; or else a proof from the
+// reachable-set bound that none exists. Nothing when neither succeeds.
+std::optional<internal::SearchResult> fallbacks(const internal::Problem& problem,
+                                                const internal::SearchLimits& limits,
+                                                const std::function<bool(const std::vector<VecX>&)>& accept,
+                                                double vmax, Counts& counts) {
+  internal::SearchResult lattice = latticePlan(problem, limits, accept, counts.lattice_states);
+  counts.lps += lattice.lps_solved;
+  if (lattice.status == internal::SearchStatus::kFound) {
+    if (lattice.value == kForever) return lattice;
+    internal::SearchLimits better = limits;
+    better.first_plan_budget = 0;
+    better.incumbent = lattice.value;
+    internal::SearchResult improved = internal::searchCells(problem, better, accept);
+    counts.nodes += improved.nodes_expanded;
+    counts.lps += improved.lps_solved;
+    if (improved.status == internal::SearchStatus::kFound && !improved.points.empty()) return improved;
+    return lattice;
+  }
+  const std::vector<double> spacings =
+      problem.dim == 2 ? std::vector<double>(std::begin(kReachSpacings2d), std::end(kReachSpacings2d))
+                       : std::vector<double>{kReachSpacing3d};
+  for (double fraction : spacings) {
+    const internal::ReachResult reach =
+        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.deadline);
+    if (!reach.empties) continue;
+    internal::SearchResult proof;
+    proof.status = internal::SearchStatus::kExhausted;
+    proof.reason = "no collision-free motion: by t = " + std::to_string(reach.time) +
+                   " s every position the robot can reach lies inside an obstacle";
+    return proof;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Scenario applyOverrides(const Scenario& scenario, const PlannerOptions& options) {
@@ -176,7 +216,7 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
   // faces located at the waypoints keep open. A round ends with a plan,
   // with a proof that none exists (its search ran dry), or at its budget.
   internal::SearchResult r;
-  long nodes = 0, lps = 0, lattice_states = 0;
+  Counts counts;
   for (int round = 0;; ++round) {
     static constexpr struct { double weight; bool newest_first, located_faces; } kRounds[] = {
         {3.0, false, false}, {8.0, true, true}, {1.5, false, false}, {3.0, true, true}};
@@ -184,53 +224,28 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     limits.newest_first = kRounds[round % 4].newest_first;
     limits.located_faces = kRounds[round % 4].located_faces;
     limits.first_plan_budget = kFirstRoundBudget << std::min(round, 40);
-    if (limits.node_limit > 0) limits.node_limit = std::max(1L, options.node_limit - nodes);
+    if (limits.node_limit > 0) limits.node_limit = std::max(1L, options.node_limit - counts.nodes);
     r = internal::searchCells(problem, limits, accept);
-    nodes += r.nodes_expanded;
-    lps += r.lps_solved;
+    counts.nodes += r.nodes_expanded;
+    counts.lps += r.lps_solved;
     if (r.status != internal::SearchStatus::kLimit || r.reason != internal::kBudgetSpent) break;
-    if (round + 1 == kRoundsBeforeLattice) {
-      const internal::SearchResult lattice = latticePlan(problem, limits, accept, lattice_states);
-      lps += lattice.lps_solved;
-      if (lattice.status == internal::SearchStatus::kFound) {
-        r = lattice;
-        if (lattice.value < kForever) {
-          // The cell search's improving phase, pruned by the lattice plan.
-          internal::SearchLimits better = limits;
-          better.first_plan_budget = 0;
-          better.incumbent = lattice.value;
-          const internal::SearchResult improved = internal::searchCells(problem, better, accept);
-          nodes += improved.nodes_expanded;
-          lps += improved.lps_solved;
-          if (improved.status == internal::SearchStatus::kFound && !improved.points.empty()) r = improved;
-        }
-        break;
-      }
-      internal::ReachResult reach;
-      for (double fraction : sc.dim() == 2 ? std::vector<double>(std::begin(kReachSpacings2d), std::end(kReachSpacings2d))
-                                           : std::vector<double>{kReachSpacing3d}) {
-        reach = internal::reachableSetEmpties(problem, fraction * extent(problem), sc.robot.vmax, kReachWork,
-                                              limits.deadline);
-        if (reach.empties) break;
-      }
-      if (reach.empties) {
-        r.status = internal::SearchStatus::kExhausted;
-        r.reason = "no collision-free motion: by t = " + std::to_string(reach.time) +
-                   " s every position the robot can reach lies inside an obstacle";
+    if (round + 1 == kRoundsBeforeFallbacks) {
+      if (std::optional<internal::SearchResult> done = fallbacks(problem, limits, accept, sc.robot.vmax, counts)) {
+        r = std::move(*done);
         break;
       }
     }
   }
-  out.stats["nodes_expanded"] = static_cast<double>(nodes);
-  out.stats["lps_solved"] = static_cast<double>(lps);
-  if (lattice_states > 0) out.stats["lattice_states"] = static_cast<double>(lattice_states);
+  out.stats["nodes_expanded"] = static_cast<double>(counts.nodes);
+  out.stats["lps_solved"] = static_cast<double>(counts.lps);
+  if (counts.lattice_states > 0) out.stats["lattice_states"] = static_cast<double>(counts.lattice_states);
   out.stats["plan_seconds"] = seconds();
   switch (r.status) {
     case internal::SearchStatus::kFound:
       out.status = PlanStatus::kSolved;
       out.trajectory = std::move(accepted);
       out.stats["cells_in_sequence"] = r.cells_in_sequence;
-      if (lattice_states == 0) {  // a lattice plan has no improving phase
+      if (counts.lattice_states == 0) {  // a lattice plan's first plan is not the search's
         out.stats["first_plan_expansions"] = static_cast<double>(r.first_plan_expansions);
         out.stats["first_plan_value"] = r.first_plan_value;
       }
