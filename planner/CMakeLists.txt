@@ -4,6 +4,7 @@ add_library(stplan_planner
   src/hull3d.cpp
   src/scenario.cpp
   src/trajectory.cpp
+  src/trajectory_of.cpp
   src/spacetime.cpp
   src/segment_distance.cpp
   src/checker.cpp

@@ -10,6 +10,7 @@
 #include "lower_bound.h"
 #include "path_cells.h"
 #include "reachable_set.h"
+#include "trajectory_of.h"
 #include "problem.h"
 #include "stplan/planner/checker.h"
 
@@ -43,26 +44,6 @@ constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
 constexpr double kReachSpacings2d[] = {1.0 / 1600, 1.0 / 400};
 constexpr double kReachSpacing3d = 1.0 / 200;
 constexpr long kReachWork = 20'000'000;
-
-// Drops repeated points and points in the middle of a straight space-time run.
-Trajectory simplify(const std::vector<VecX>& points, int dim) {
-  Trajectory t;
-  for (const VecX& z : points) {
-    Waypoint w{z[dim], z.head(dim)};
-    if (!t.empty() && std::abs(w.t - t.back().t) <= 1e-12 && (w.x - t.back().x).norm() <= 1e-12) continue;
-    if (t.size() >= 2) {
-      const Waypoint& a = t[t.size() - 2];
-      const Waypoint& b = t.back();
-      const double span = w.t - a.t;
-      if (span > 0.0 && b.t > a.t && b.t < w.t) {
-        const VecX on_line = a.x + (w.x - a.x) * ((b.t - a.t) / span);
-        if ((on_line - b.x).norm() <= 1e-12) t.pop_back();
-      }
-    }
-    t.push_back(w);
-  }
-  return t;
-}
 
 // The workspace's largest side.
 double extent(const internal::Problem& p) {
@@ -202,7 +183,7 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
   limits.should_stop = options.should_stop;
   Trajectory accepted;
   auto accept = [&](const std::vector<VecX>& points) {
-    Trajectory t = simplify(points, sc.dim());
+    Trajectory t = internal::trajectoryOf(points, sc.dim());
     if (!checkTrajectory(sc, t).valid) return false;
     accepted = std::move(t);
     return true;

@@ -14,6 +14,7 @@
 #include "stplan/planner/field_generator.h"
 #include "stplan/planner/planner.h"
 #include "test_util.h"
+#include "trajectory_of.h"
 
 namespace stplan::planner {
 namespace {
@@ -52,13 +53,9 @@ internal::LatticeLimits unlimited() {
   return l;
 }
 
+// As the planner hands its candidates to the checker.
 Trajectory toTrajectory(const std::vector<VecX>& points) {
-  Trajectory t;
-  for (const VecX& z : points) {
-    const int d = static_cast<int>(z.size()) - 1;
-    t.push_back({z[d], z.head(d)});
-  }
-  return t;
+  return internal::trajectoryOf(points, static_cast<int>(points.front().size()) - 1);
 }
 
 // The lattice path, then the LP over the cells along it: both valid, the
@@ -174,6 +171,51 @@ TEST(Lattice, PlansUnderTheEuclideanLimitWithAFixedArrivalAndIn3D) {
   });
 
   expectLatticePlan(io::readScenarioFile(test::sourcePath("scenarios/space3d.json")), 0.1, arrivalOf);
+}
+
+// Random fields moved away from the origin, the robot starting late and
+// the disc and the Euclidean limit mixed in: whatever the lattice finds, and
+// the LP along it, is a valid plan.
+TEST(Lattice, PathsAreValidAnywhereAndAnytime) {
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    FieldOptions f;
+    f.seed = seed;
+    f.obstacles = 15;
+    f.speed_ratio = 2.0;
+    f.polygons = seed % 2 == 0;
+    f.radius = seed % 3 == 0 ? 0.25 : 0.0;
+    Scenario sc = generateField(f);
+    const VecX shift = test::vec({-37.5, 12.25});
+    sc.workspace.min += shift;
+    sc.workspace.max += shift;
+    sc.robot.start += shift;
+    sc.robot.goal += shift;
+    for (Obstacle& o : sc.obstacles) o.body = o.body.translated(shift);
+    sc.robot.start_time = 0.75;
+    if (seed % 4 == 1) sc.robot.speed_norm = SpeedNorm::kTwo;
+    std::string why;
+    const internal::Problem p = internal::buildProblem(sc, sc.robot.radius + sc.robot.safety_margin, why);
+    if (!why.empty()) continue;  // the start is covered at 0.75 s, or the goal for ever
+    internal::LatticeLimits limits = unlimited();
+    limits.max_states = 200'000;
+    internal::LatticePath path = internal::latticePath(p, 0.1, limits);
+    if (path.points.empty()) continue;
+    ++found;
+    EXPECT_DOUBLE_EQ(path.points.front()[2], 0.75);
+    EXPECT_TRUE(checkTrajectory(sc, toTrajectory(path.points)).valid) << sc.name;
+    const internal::PathCells along = internal::cellsAlong(p, path.points);
+    if (along.cells.empty()) continue;
+    std::vector<const internal::Cell*> cells;
+    for (const internal::Cell& c : along.cells) cells.push_back(&c);
+    const internal::SequenceLp lp = internal::solveSequenceLp(p, p.start, cells, {}, true);
+    ASSERT_TRUE(lp.feasible) << sc.name;
+    std::vector<VecX> polished{p.start};
+    polished.insert(polished.end(), lp.points.begin(), lp.points.end());
+    const CheckReport rep = checkTrajectory(sc, toTrajectory(polished));
+    EXPECT_TRUE(rep.valid) << sc.name << ": " << (rep.problems.empty() ? "" : rep.problems[0]);
+  }
+  EXPECT_GE(found, 30);
 }
 
 TEST(Lattice, FindsNothingWhereTheWallLeavesNoWay) {
