@@ -32,9 +32,12 @@ constexpr long kFirstRoundBudget = 6000;
 // first: on the 200-obstacle bench fields the lattice's polished plans beat
 // the later rounds' in time and gap). The lattice's spacings, as fractions
 // of the workspace's largest side: coarse first, then fine enough for the
-// narrow gaps of a robot squeezed between obstacles.
+// narrow gaps of a robot squeezed between obstacles; the finest (bench
+// field-50-seed1036 needs it) only after the reachable-set bound, which
+// settles the traps that the finer lattice would explore the longest.
 constexpr int kRoundsBeforeFallbacks = 1;
 constexpr double kLatticeSpacings[] = {1.0 / 100, 1.0 / 400};
+constexpr double kFineLatticeSpacings[] = {1.0 / 800};
 // Then the reachable-set bound looks for a proof that no motion exists, on
 // cells of these fractions of the largest side: fine first (a trapped robot
 // keeps the set small, so the fine grid is cheap then, and a disc robot's
@@ -55,16 +58,16 @@ double extent(const internal::Problem& p) {
 // A first plan from the space-time lattice, polished by the LP over the cells
 // along it (which keeps it valid: the lattice path is a feasible point of that
 // LP); kFound with the plan, or kLimit.
-internal::SearchResult latticePlan(const internal::Problem& problem, const internal::SearchLimits& limits,
-                                   const std::function<bool(const std::vector<VecX>&)>& accept,
-                                   long& states) {
+internal::SearchResult latticePlan(const internal::Problem& problem, const std::vector<double>& fractions,
+                                   const internal::SearchLimits& limits,
+                                   const std::function<bool(const std::vector<VecX>&)>& accept, long& states) {
   internal::SearchResult r;
   r.status = internal::SearchStatus::kLimit;
   r.reason = "no plan on the lattice";
   internal::LatticeLimits ll;
   ll.deadline = limits.deadline;
   ll.should_stop = limits.should_stop;
-  for (double fraction : kLatticeSpacings) {
+  for (double fraction : fractions) {
     internal::LatticePath path = internal::latticePath(problem, fraction * extent(problem), ll);
     states += path.states;
     if (path.points.empty()) continue;
@@ -99,29 +102,35 @@ struct Counts {
   long nodes = 0, lps = 0, lattice_states = 0;
 };
 
-// Where the first search round found no plan: a plan from the lattice, then
-// improved by the cell search's improving phase; or else a proof from the
-// reachable-set bound that none exists. Nothing when neither succeeds.
+// A lattice plan at `fractions`, improved by the cell search's improving
+// phase (pruned by its cost); nothing if the lattice finds none.
+std::optional<internal::SearchResult> improvedLatticePlan(
+    const internal::Problem& problem, const std::vector<double>& fractions, const internal::SearchLimits& limits,
+    const std::function<bool(const std::vector<VecX>&)>& accept, Counts& counts) {
+  internal::SearchResult lattice = latticePlan(problem, fractions, limits, accept, counts.lattice_states);
+  counts.lps += lattice.lps_solved;
+  if (lattice.status != internal::SearchStatus::kFound) return std::nullopt;
+  if (lattice.value == kForever) return lattice;
+  internal::SearchLimits better = limits;
+  better.first_plan_budget = 0;
+  better.incumbent = lattice.value;
+  internal::SearchResult improved = internal::searchCells(problem, better, accept);
+  counts.nodes += improved.nodes_expanded;
+  counts.lps += improved.lps_solved;
+  if (improved.status == internal::SearchStatus::kFound && !improved.points.empty()) return improved;
+  return lattice;
+}
+
+// Where the first search round found no plan: a plan from the lattice; or
+// else a proof from the reachable-set bound that none exists; or else a
+// plan from the finest lattice. Nothing when none succeeds.
 std::optional<internal::SearchResult> fallbacks(const internal::Problem& problem,
                                                 const internal::SearchLimits& limits,
                                                 const std::function<bool(const std::vector<VecX>&)>& accept,
                                                 double vmax, Counts& counts) {
-  internal::SearchResult lattice = latticePlan(problem, limits, accept, counts.lattice_states);
-  counts.lps += lattice.lps_solved;
-  if (lattice.status == internal::SearchStatus::kFound) {
-    if (lattice.value == kForever) return lattice;
-    internal::SearchLimits better = limits;
-    better.first_plan_budget = 0;
-    better.incumbent = lattice.value;
-    internal::SearchResult improved = internal::searchCells(problem, better, accept);
-    counts.nodes += improved.nodes_expanded;
-    counts.lps += improved.lps_solved;
-    if (improved.status == internal::SearchStatus::kFound && !improved.points.empty()) return improved;
-    return lattice;
-  }
-  const std::vector<double> spacings =
-      problem.dim == 2 ? std::vector<double>(std::begin(kReachSpacings2d), std::end(kReachSpacings2d))
-                       : std::vector<double>{kReachSpacing3d};
+  auto list = [](const auto& a) { return std::vector<double>(std::begin(a), std::end(a)); };
+  if (auto plan = improvedLatticePlan(problem, list(kLatticeSpacings), limits, accept, counts)) return plan;
+  const std::vector<double> spacings = problem.dim == 2 ? list(kReachSpacings2d) : std::vector<double>{kReachSpacing3d};
   for (double fraction : spacings) {
     const internal::ReachResult reach =
         internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.deadline);
@@ -132,7 +141,7 @@ std::optional<internal::SearchResult> fallbacks(const internal::Problem& problem
                    " s every position the robot can reach lies inside an obstacle";
     return proof;
   }
-  return std::nullopt;
+  return improvedLatticePlan(problem, list(kFineLatticeSpacings), limits, accept, counts);
 }
 
 }  // namespace

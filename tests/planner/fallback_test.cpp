@@ -275,6 +275,21 @@ TEST(Planner, LatticeFindsTheWayOutOfASqueezeAtTheStart) {
   EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid);
 }
 
+// The paper suite's field-50-seed1036: the robot hides in a 5 cm strip
+// along the wall while two boxes pass, around t = 1.2 s; only the finest
+// lattice (1/800 of the side) has a path through (before: failed at 10 s).
+TEST(Planner, FinestLatticeThreadsANarrowEscape) {
+  FieldOptions f;
+  f.seed = 1036;
+  f.obstacles = 50;
+  const Scenario sc = generateField(f);
+  PlannerOptions o;
+  o.time_limit_s = 60.0;
+  const Plan p = plan(sc, o);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_TRUE(checkTrajectory(sc, p.trajectory).valid);
+}
+
 // Seed 5026 crushes the robot within 0.2 s of the start: no cell search
 // proves that in 60 s; the reachable-set bound does at once.
 TEST(Planner, ProvesACrushAtTheStartInfeasible) {
