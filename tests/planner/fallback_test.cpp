@@ -83,6 +83,17 @@ void expectLatticePlan(const Scenario& sc, double spacing, double value_of_path(
 
 double arrivalOf(const std::vector<VecX>& points) { return points.back()[points.back().size() - 1]; }
 
+// A 10 m field of `obstacles` moving up to twice the robot's speed.
+Scenario fastField(std::uint64_t seed, int obstacles, bool polygons, double radius) {
+  FieldOptions f;
+  f.seed = seed;
+  f.obstacles = obstacles;
+  f.speed_ratio = 2.0;
+  f.polygons = polygons;
+  f.radius = radius;
+  return generateField(f);
+}
+
 TEST(ReachableSet, EmptiesWhenAWallPushesTheRobotIntoTheSide) {
   const internal::Problem p = problemOf(sweepingWall(false));
   const internal::ReachResult r = internal::reachableSetEmpties(p, 0.05, 1.0, 50'000'000, inAMinute());
@@ -133,13 +144,7 @@ TEST(ReachableSet, StaysOpenWhereTheRobotCanSlipPast) {
 TEST(ReachableSet, NeverEmptiesWhereAPlanExists) {
   int solved = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    FieldOptions f;
-    f.seed = seed;
-    f.obstacles = 30;
-    f.speed_ratio = 2.0;
-    f.polygons = true;
-    f.radius = seed % 2 ? 0.2 : 0.0;  // grown pieces with corner cuts too
-    const Scenario sc = generateField(f);
+    const Scenario sc = fastField(seed, 30, true, seed % 2 ? 0.2 : 0.0);  // disc: grown pieces with corner cuts
     PlannerOptions o;
     o.time_limit_s = 60.0;
     if (plan(sc, o).status != PlanStatus::kSolved) continue;
@@ -179,13 +184,7 @@ TEST(Lattice, PlansUnderTheEuclideanLimitWithAFixedArrivalAndIn3D) {
 TEST(Lattice, PathsAreValidAnywhereAndAnytime) {
   int found = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    FieldOptions f;
-    f.seed = seed;
-    f.obstacles = 15;
-    f.speed_ratio = 2.0;
-    f.polygons = seed % 2 == 0;
-    f.radius = seed % 3 == 0 ? 0.25 : 0.0;
-    Scenario sc = generateField(f);
+    Scenario sc = fastField(seed, 15, seed % 2 == 0, seed % 3 == 0 ? 0.25 : 0.0);
     const VecX shift = test::vec({-37.5, 12.25});
     sc.workspace.min += shift;
     sc.workspace.max += shift;
