@@ -203,12 +203,11 @@ class Lattice {
       const SpaceTimeObstacle& piece = p_.pieces[j];
       const double a = std::max(ta, piece.t0), b = std::min(tb, piece.t1);
       if (a > b) continue;
+      const PieceBox swept = sweptBox(piece, boxes_[j], a, b);
       bool meets = true;
       for (int c = 0; c < d_ && meets; ++c) {
-        const double va = piece.velocity[c] * (a - piece.t0), vb = piece.velocity[c] * (b - piece.t0);
-        const double lo = boxes_[j].lo[c] + std::min(va, vb), hi = boxes_[j].hi[c] + std::max(va, vb);
         const double cell_lo = p_.ws_min[c] + cell[c] * span_x;
-        meets = hi >= cell_lo - 1e-9 && lo <= cell_lo + span_x + 1e-9;
+        meets = swept.hi[c] >= cell_lo - 1e-9 && swept.lo[c] <= cell_lo + span_x + 1e-9;
       }
       if (meets) it->second.push_back(j);
     }

@@ -1,5 +1,7 @@
 #include "piece_boxes.h"
 
+#include <algorithm>
+
 #include "lp.h"
 
 namespace stplan::planner::internal {
@@ -36,6 +38,16 @@ std::vector<PieceBox> pieceBoxes(const Problem& p) {
       }
     }
     out.push_back(std::move(box));
+  }
+  return out;
+}
+
+PieceBox sweptBox(const SpaceTimeObstacle& piece, const PieceBox& box, double ta, double tb) {
+  PieceBox out{box.lo, box.hi};
+  for (int c = 0; c < static_cast<int>(box.lo.size()); ++c) {
+    const double va = piece.velocity[c] * (ta - piece.t0), vb = piece.velocity[c] * (tb - piece.t0);
+    out.lo[c] += std::min(va, vb);
+    out.hi[c] += std::max(va, vb);
   }
   return out;
 }

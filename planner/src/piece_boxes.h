@@ -17,4 +17,8 @@ struct PieceBox {
 /// One per piece of `problem`, by an LP per axis and side over its spatial faces.
 std::vector<PieceBox> pieceBoxes(const Problem& problem);
 
+/// The box `piece` (whose box at t0 is `box`) sweeps over [ta, tb], a
+/// stretch within its [t0, t1]; ta == tb gives its box at that time.
+PieceBox sweptBox(const SpaceTimeObstacle& piece, const PieceBox& box, double ta, double tb);
+
 }  // namespace stplan::planner::internal

@@ -49,7 +49,12 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
   const std::vector<PieceBox> boxes = pieceBoxes(p);
   const double dt = h / vmax;
   long work = 0;
-  std::vector<std::pair<long, int>> touched;  // (cell, piece whose box meets it)
+  struct Touch {
+    long cell;
+    std::array<int, 3> at;
+    int piece;  // whose box meets the cell
+  };
+  std::vector<Touch> touched;
   std::vector<int> pieces;
   VecX lo_x(d), hi_x(d);
   auto cellBox = [&](const std::array<int, 3>& i, VecX& a, VecX& b) {
@@ -121,47 +126,39 @@ ReachResult reachableSetEmpties(const Problem& p, double h, double vmax, long ma
         }
       }
     }
-    // Drop the cells that some piece holds entirely at t; the cells the
-    // pieces only meet are tried again in parts, each of which one piece or
-    // the outside of the workspace must hold (two obstacles that close a gap
-    // inside one cell).
+    // Drop the cells that the pieces (each whole, or together in parts, as
+    // two obstacles that close a gap inside one cell) and the outside of the
+    // workspace hold at t.
     touched.clear();
     for (std::size_t j = 0; j < p.pieces.size(); ++j) {
       const SpaceTimeObstacle& piece = p.pieces[j];
       if (t <= piece.t0 || t >= piece.t1) continue;
+      const PieceBox box = sweptBox(piece, boxes[j], t, t);
       std::array<int, 3> a{0, 0, 0}, b{0, 0, 0};
       bool meets = true;
       for (int c = 0; c < d && meets; ++c) {
-        const double shift = piece.velocity[c] * (t - piece.t0);
         // Cells meeting the box: start + (i -+ 1/2) h overlaps [lo, hi].
-        a[c] = std::max(nlo[c], static_cast<int>(std::ceil((boxes[j].lo[c] + shift - p.start[c]) / h - 0.5)) - first[c]);
-        b[c] = std::min(nhi[c], static_cast<int>(std::floor((boxes[j].hi[c] + shift - p.start[c]) / h + 0.5)) - first[c]);
+        a[c] = std::max(nlo[c], static_cast<int>(std::ceil((box.lo[c] - p.start[c]) / h - 0.5)) - first[c]);
+        b[c] = std::min(nhi[c], static_cast<int>(std::floor((box.hi[c] - p.start[c]) / h + 0.5)) - first[c]);
         meets = a[c] <= b[c];
       }
       if (!meets) continue;
       for (i[2] = a[2]; i[2] <= b[2]; ++i[2]) {
         for (i[1] = a[1]; i[1] <= b[1]; ++i[1]) {
           for (i[0] = a[0]; i[0] <= b[0]; ++i[0]) {
-            const long k = index(i);
-            if (!next[k]) continue;
-            cellBox(i, lo_x, hi_x);
-            if (holds(piece, lo_x, hi_x, t)) next[k] = 0;
-            else touched.push_back({k, static_cast<int>(j)});
+            if (next[index(i)]) touched.push_back({index(i), i, static_cast<int>(j)});
           }
         }
       }
     }
-    std::sort(touched.begin(), touched.end());
+    std::stable_sort(touched.begin(), touched.end(), [](const Touch& x, const Touch& y) { return x.cell < y.cell; });
     for (std::size_t q = 0; q < touched.size();) {
       std::size_t e = q;
       pieces.clear();
-      for (; e < touched.size() && touched[e].first == touched[q].first; ++e) pieces.push_back(touched[e].second);
-      const long k = touched[q].first;
+      for (; e < touched.size() && touched[e].cell == touched[q].cell; ++e) pieces.push_back(touched[e].piece);
+      cellBox(touched[q].at, lo_x, hi_x);
+      if (covered(lo_x, hi_x, pieces, t, 0)) next[touched[q].cell] = 0;
       q = e;
-      if (!next[k]) continue;
-      for (int c = 0; c < 3; ++c) i[c] = static_cast<int>(c == 0 ? k % count[0] : c == 1 ? (k / count[0]) % count[1] : k / (static_cast<long>(count[0]) * count[1]));
-      cellBox(i, lo_x, hi_x);
-      if (covered(lo_x, hi_x, pieces, t, 0)) next[k] = 0;
     }
     // The new set and its bounding box.
     bool empty = true;
