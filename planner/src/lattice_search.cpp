@@ -80,7 +80,8 @@ class Lattice {
     const long max_step = std::min<long>(kMaxIndex, static_cast<long>((p_.horizon - p_.t_start) / dt_));
     states_.push_back({-1, 0, {0, 0, 0}});
     seen_.insert(pack(states_[0].at, 0));
-    push(0);
+    const VecX z0 = point(states_[0]);
+    push(0, z0, std::max(z0[d_] + travel(z0), t_lo_));
     long pops = 0;
     while (!open_.empty()) {
       if ((++pops & 1023) == 0 && stop()) break;
@@ -114,14 +115,13 @@ class Lattice {
         if (seen_.count(key)) continue;
         const State next{e.id, s.step + 1, at};
         const VecX zn = point(next);
-        const double f = std::max(zn[d_] + travel(zn), t_lo_);
-        if (f > p_.horizon || (p_.objective == ObjectiveType::kFixedTime && zn[d_] + travel(zn) > p_.final_time)) {
-          continue;
-        }
+        const double free_arrival = zn[d_] + travel(zn);  // at full speed, obstacles aside
+        const double f = std::max(free_arrival, t_lo_);
+        if (f > p_.horizon || (p_.objective == ObjectiveType::kFixedTime && free_arrival > p_.final_time)) continue;
         if (!stepClear(z, zn, s.step)) continue;
         seen_.insert(key);
         states_.push_back(next);
-        push(static_cast<int>(states_.size()) - 1);
+        push(static_cast<int>(states_.size()) - 1, zn, f);
       }
       if (static_cast<long>(states_.size()) >= limits_.max_states) break;
     }
@@ -164,9 +164,8 @@ class Lattice {
     return std::max(z[d_] + travel(z), t_lo_);
   }
 
-  void push(int id) {
-    const VecX z = point(states_[id]);
-    const double f = std::max(z[d_] + travel(z), t_lo_);
+  // State `id` at z, whose arrival bound is f.
+  void push(int id, const VecX& z, double f) {
     double dist = 0.0;
     for (int c = 0; c < d_; ++c) dist += (p_.goal[c] - z[c]) * (p_.goal[c] - z[c]);
     open_.push({z[d_] + kGreedyWeight * (f - z[d_]), dist, states_[id].step, id});
