@@ -33,9 +33,10 @@ stplan_test(test_lp
   SOURCES planner/dense_lp_test.cpp
   LIBS stplan_planner)
 target_include_directories(test_lp PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-# The lattice and reachable-set fallbacks (internal headers too).
+# The lattice and reachable-set fallbacks, and the sequence LP's moves
+# (internal headers too).
 stplan_test(test_fallback
-  SOURCES planner/fallback_test.cpp
+  SOURCES planner/fallback_test.cpp planner/sequence_lp_test.cpp
   LIBS stplan_planner stplan_io)
 target_include_directories(test_fallback PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 stplan_test(test_checker

@@ -276,6 +276,28 @@ class Search {
     return true;
   }
 
+  // The child as its LP may solve it when its new face keeps the parent's
+  // last waypoint z_k off too: the parent's optimum with z_(k+1) = z_k (a
+  // zero-length segment) is feasible for the child's LP (z_k is in both
+  // cells) and optimal, since every solution of the child's LP less
+  // z_(k+1) solves the parent's (the speed limit is a norm: the triangle
+  // inequality; frozen waypoints are the parent's), so the child's value
+  // is at least the parent's. Normalised, without an LP.
+  Node extended(const Node& child, const Node& parent) const {
+    Node n = child;
+    n.key = parent.key;
+    n.points = parent.points;
+    n.points.insert(n.points.begin() + parent.depth, lastPoint(parent));
+    normalize(n);
+    return n;
+  }
+
+  // Is the node's cell known at a key no higher than its own?
+  bool known(const Node& node) const {
+    const auto seen = best_key_.find(cellKey(node.cell));
+    return seen != best_key_.end() && seen->second <= node.key + kCostEpsilon;
+  }
+
   // Re-chooses, for free, the face of every piece from where the node ends,
   // so that the cell depends on its last waypoint z_k and relaxed goal point
   // (goal, T), not on the path that led there. Without this the faces are
@@ -523,7 +545,8 @@ class Search {
         if (f == current || opposite(j, current, f) || !canMove(j, current, f)) continue;
         // z_k lies in the node's cell: when face f keeps it off piece j too, it
         // is a transition point, and no LP is needed to know one exists.
-        if (faceValue(p_, j, f, lastPoint(nodes_[id])) < 0.0) {
+        const bool at_transition = faceValue(p_, j, f, lastPoint(nodes_[id])) >= 0.0;
+        if (!at_transition) {
           ++result_.lps_solved;
           if (!transitionPossible(p_, nodes_[id].cell, j, static_cast<std::uint16_t>(f))) continue;
         }
@@ -536,13 +559,17 @@ class Search {
         child.rows = nodes_[id].rows;
         child.rows.push_back({child.depth, j, current});
         child.rows.push_back({child.depth, j, static_cast<std::uint16_t>(f)});
+        // At a transition point the parent's optimum stays optimal (see
+        // extended()): where the cell it gives is known at no higher key,
+        // the child adds nothing, and its LP is saved. (The LP may pick
+        // another optimal vertex, and so another cell: that child is left
+        // to the exhaustive pass, which evaluates every move.)
+        if (at_transition && !exhaustive_ && known(extended(child, nodes_[id]))) continue;
         if (!evaluate(child)) continue;
         if (exhaustive_) {
           if (onPath(id, child.cell)) continue;  // a shortest plan never repeats a cell
-        } else {
-          const std::string key = cellKey(child.cell);  // after evaluate(): it may re-choose faces
-          const auto seen = best_key_.find(key);
-          if (seen != best_key_.end() && seen->second <= child.key + kCostEpsilon) continue;
+        } else if (known(child)) {  // after evaluate(): it may re-choose faces
+          continue;
         }
         if (have_plan_ && child.key >= result_.value - kCostEpsilon) continue;
         push(std::move(child));

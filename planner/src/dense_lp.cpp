@@ -210,25 +210,27 @@ int DenseLp::price(double& violation) {
       violation = v;
     }
   };
+  // Most bounds and rows hold: their tolerance (> 0) is not needed.
   for (int j = 0; j < n_; ++j) {
     const int st = state_[j];
-    if (st != 0 && lo_[j] > -kInf) {
+    if (lo_[j] - x_[j] > 0.0 && st != 0 && lo_[j] > -kInf) {
       consider(2 * j, lo_[j] - x_[j], kPrimalTol * (std::fabs(lo_[j]) + xmax));
     }
-    if (st != 1 && hi_[j] < kInf) {
+    if (x_[j] - hi_[j] > 0.0 && st != 1 && hi_[j] < kInf) {
       consider(2 * j + 1, x_[j] - hi_[j], kPrimalTol * (std::fabs(hi_[j]) + xmax));
     }
   }
   const int m = numRows();
   for (int i = 0; i < m; ++i) {
-    const double lo = row_lo_[i], hi = row_hi_[i];
-    const bool has_lo = lo > -kInf, has_hi = hi < kInf;
-    if (!has_lo && !has_hi) continue;
+    const double lo = row_lo_[i], hi = row_hi_[i], a = act_[i];
     const int st = state_[n_ + i];
-    const double a = act_[i], scale = row_abs_[i] * xmax;
     const int id = 2 * (n_ + i);
-    if (st != 0 && has_lo) consider(id, lo - a, kPrimalTol * (std::fabs(lo) + scale));
-    if (st != 1 && has_hi) consider(id + 1, a - hi, kPrimalTol * (std::fabs(hi) + scale));
+    if (lo - a > 0.0 && st != 0 && lo > -kInf) {
+      consider(id, lo - a, kPrimalTol * (std::fabs(lo) + row_abs_[i] * xmax));
+    }
+    if (a - hi > 0.0 && st != 1 && hi < kInf) {
+      consider(id + 1, a - hi, kPrimalTol * (std::fabs(hi) + row_abs_[i] * xmax));
+    }
   }
   return r;
 }
@@ -296,16 +298,19 @@ void DenseLp::updateWeights(int r, int p) {
   // One pass over the rows: weights, and the activities for the step dx_.
   const int m = numRows();
   for (int i = 0; i < m; ++i) {
-    double akp = 0.0, dot = 0.0, move = 0.0;
-    for (int q = row_start_[i]; q < row_start_[i + 1]; ++q) {
+    const int begin = row_start_[i], end = row_start_[i + 1];
+    double move = 0.0;
+    for (int q = begin; q < end; ++q) move += row_vals_[q] * dx_[row_cols_[q]];
+    act_[i] += move;
+    if (state_[n_ + i] >= 0) continue;
+    double akp = 0.0, dot = 0.0;
+    for (int q = begin; q < end; ++q) {
       const double v = row_vals_[q];
       const int c = row_cols_[q];
       akp += v * d_[c];
       dot += v * u_[c];
-      move += v * dx_[c];
     }
-    act_[i] += move;
-    if (state_[n_ + i] < 0) update(n_ + i, akp, dot);
+    update(n_ + i, akp, dot);
   }
   dx_.setZero();
   // The leaving one: alpha = (e_p - alpha_r) / alpha_rp but at p, 1 / alpha_rp.
