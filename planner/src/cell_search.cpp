@@ -276,26 +276,29 @@ class Search {
     return true;
   }
 
-  // The child as its LP may solve it when its new face keeps the parent's
-  // last waypoint z_k off too: the parent's optimum with z_(k+1) = z_k (a
-  // zero-length segment) is feasible for the child's LP (z_k is in both
+  // The cell of a child whose new face keeps its parent's last waypoint z_k
+  // off too, at the parent's optimum with z_(k+1) = z_k (a zero-length
+  // segment). That point is feasible for the child's LP (z_k is in both
   // cells) and optimal, since every solution of the child's LP less
   // z_(k+1) solves the parent's (the speed limit is a norm: the triangle
   // inequality; frozen waypoints are the parent's), so the child's value
-  // is at least the parent's. Normalised, without an LP.
-  Node extended(const Node& child, const Node& parent) const {
-    Node n = child;
-    n.key = parent.key;
-    n.points = parent.points;
-    n.points.insert(n.points.begin() + parent.depth, lastPoint(parent));
-    normalize(n);
-    return n;
+  // is the parent's. normalize() would re-choose the faces from the same
+  // z_k and (goal, T) as the parent's: only the child's moved piece and the
+  // parent's can differ from the parent's cell.
+  Cell extendedCell(const Node& child, const Node& parent) const {
+    const VecX& zk = lastPoint(parent);
+    const VecX& g = parent.points.back();
+    Cell cell = child.cell;
+    for (int j : {child.moved, parent.moved}) {
+      if (j >= 0) cell[j] = static_cast<std::uint16_t>(normalFace(child, j, zk, g));
+    }
+    return cell;
   }
 
-  // Is the node's cell known at a key no higher than its own?
-  bool known(const Node& node) const {
-    const auto seen = best_key_.find(cellKey(node.cell));
-    return seen != best_key_.end() && seen->second <= node.key + kCostEpsilon;
+  // Is the cell known at a key no higher than `key`?
+  bool known(const Cell& cell, double key) const {
+    const auto seen = best_key_.find(cellKey(cell));
+    return seen != best_key_.end() && seen->second <= key + kCostEpsilon;
   }
 
   // Re-chooses, for free, the face of every piece from where the node ends,
@@ -319,19 +322,27 @@ class Search {
   void normalize(Node& node) const {
     const VecX& zk = lastPoint(node);
     const VecX& g = node.points.back();
-    const bool located = limits_.located_faces && !exhaustive_;
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      const bool rechoose = !exhaustive_ && j != node.moved;
-      int face = rechoose ? locatedFace(j, zk) : node.cell[j];
-      if (!located && (rechoose || faceValue(p_, j, face, g) < -kRowTolerance)) {
-        const int sep = separatingFace(p_.pieces[j], zk, g);
-        if (sep >= 0) face = sep;
-      }
+      const int face = normalFace(node, j, zk, g);
       if (face == node.cell[j]) continue;
       node.cell[j] = static_cast<std::uint16_t>(face);
       if (node.depth > 0) node.rows.push_back({node.depth, j, static_cast<std::uint16_t>(face)});
     }
   }
+
+  // Piece j's face in the cell normalize() gives the node ending at z_k
+  // with relaxed goal point g.
+  int normalFace(const Node& node, int j, const VecX& zk, const VecX& g) const {
+    const bool located = limits_.located_faces && !exhaustive_;
+    const bool rechoose = !exhaustive_ && j != node.moved;
+    int face = rechoose ? locatedFace(j, zk) : node.cell[j];
+    if (!located && (rechoose || faceValue(p_, j, face, g) < -kRowTolerance)) {
+      const int sep = separatingFace(p_.pieces[j], zk, g);
+      if (sep >= 0) face = sep;
+    }
+    return face;
+  }
+
 
   // The node's cell with, for every piece whose face fails at (goal, T), the
   // face that keeps the relaxed segment z_k -> (goal, T) farthest off it, if
@@ -560,15 +571,16 @@ class Search {
         child.rows.push_back({child.depth, j, current});
         child.rows.push_back({child.depth, j, static_cast<std::uint16_t>(f)});
         // At a transition point the parent's optimum stays optimal (see
-        // extended()): where the cell it gives is known at no higher key,
-        // the child adds nothing, and its LP is saved. (The LP may pick
+        // extendedCell()): where the cell it gives is known at no higher
+        // key, the child adds nothing, and its LP is saved. (The LP may pick
         // another optimal vertex, and so another cell: that child is left
         // to the exhaustive pass, which evaluates every move.)
-        if (at_transition && !exhaustive_ && known(extended(child, nodes_[id]))) continue;
+        const double parent_key = nodes_[id].key;
+        if (at_transition && !exhaustive_ && known(extendedCell(child, nodes_[id]), parent_key)) continue;
         if (!evaluate(child)) continue;
         if (exhaustive_) {
           if (onPath(id, child.cell)) continue;  // a shortest plan never repeats a cell
-        } else if (known(child)) {  // after evaluate(): it may re-choose faces
+        } else if (known(child.cell, child.key)) {  // after evaluate(): it may re-choose faces
           continue;
         }
         if (have_plan_ && child.key >= result_.value - kCostEpsilon) continue;
