@@ -19,7 +19,8 @@ struct SearchLimits {
   std::function<bool()> should_stop;
   /// LPs allowed before a first plan (0: no limit); then kBudgetSpent. LPs
   /// rather than expansions: an expansion that widens to every face of
-  /// every piece costs a hundred times the usual.
+  /// every piece costs a hundred times the usual. A child made without an
+  /// LP at a transition point counts as one.
   long first_plan_budget = 0;
   /// The first round's keys g + w h; and among equal keys, newest first.
   double greedy_weight = 3.0;

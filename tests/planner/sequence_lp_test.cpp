@@ -1,9 +1,12 @@
-// The property of the sequence LP that lets the cell search skip the LP of
-// a move at a transition point (cell_search.cpp, extended()): when the new
-// face keeps the parent's last waypoint z_k off too, the child's LP has
-// the parent's value, and z_(k+1) = z_k attains it.
+// The properties of the sequence LP that let the cell search do without
+// the LP of a move at a transition point (cell_search.cpp, extendedCell()
+// and pushSlid()): when the new face keeps the parent's last waypoint z_k
+// off too, the child's LP has the parent's value, attained by z_(k+1) = z_k
+// and by the farthest point of the parent's relaxed last segment inside
+// both cells.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -24,6 +27,13 @@ std::uint16_t locatedFace(const internal::Problem& p, int j, const VecX& z) {
     if (internal::faceValue(p, j, f, z) > internal::faceValue(p, j, best, z)) best = f;
   }
   return static_cast<std::uint16_t>(best);
+}
+
+// Length of a -> b in the LP's polygonal norm.
+double length(const internal::Problem& p, const VecX& a, const VecX& b) {
+  double l = 0.0;
+  for (const VecX& dir : p.length_dirs) l = std::max(l, dir.dot(b.head(p.dim) - a.head(p.dim)));
+  return l;
 }
 
 internal::SequenceLp solve(const internal::Problem& p, const std::vector<Cell>& cells) {
@@ -67,8 +77,39 @@ void expectMovesAtTransitionPointsKeepTheValue(ObjectiveType objective, SpeedNor
           const internal::SequenceLp lp = solve(p, child);
           if (internal::faceValue(p, j, f, zk) >= 0.0) {
             ASSERT_TRUE(lp.feasible) << "seed " << seed << " depth " << depth;
-            EXPECT_NEAR(lp.value, parent.value, 1e-9 * std::max(1.0, parent.value))
-                << "seed " << seed << " depth " << depth << " piece " << j << " face " << f;
+            const double tol = 1e-9 * std::max(1.0, parent.value);
+            EXPECT_NEAR(lp.value, parent.value, tol) << "seed " << seed << " depth " << depth << " piece " << j;
+            // The slid point: in both cells, and the rest of the way from it costs nothing more.
+            const VecX& g = parent.points.back();
+            double s = 1.0;
+            for (int i = 0; i < n; ++i) {
+              for (const int face : {cells.back()[i], child.back()[i]}) {
+                const double v0 = std::max(0.0, internal::faceValue(p, i, face, zk));
+                const double v1 = internal::faceValue(p, i, face, g);
+                if (v1 < 0.0) s = std::min(s, v0 / (v0 - v1));
+              }
+            }
+            const VecX slid = zk + s * (g - zk);
+            for (int i = 0; i < n; ++i) {
+              EXPECT_GE(internal::faceValue(p, i, cells.back()[i], slid), -1e-9);
+              EXPECT_GE(internal::faceValue(p, i, child.back()[i], slid), -1e-9);
+            }
+            // (For min_distance the value also holds 1e-6 T, which the rest from z' need not match.)
+            if (objective != ObjectiveType::kMinDistance) {
+              const Cell& last = child.back();
+              const internal::SequenceLp rest = internal::solveSequenceLp(p, slid, {&last}, {}, false);
+              ASSERT_TRUE(rest.feasible);
+              double before = 0.0;  // the length up to z' (the distance objectives' value counts it)
+              if (objective != ObjectiveType::kMinTime) {
+                const VecX* a = &p.start;
+                for (int i = 0; i < k; ++i) {
+                  before += length(p, *a, parent.points[i]);
+                  a = &parent.points[i];
+                }
+                before += length(p, zk, slid);
+              }
+              EXPECT_NEAR(before + rest.value, parent.value, tol) << "seed " << seed << " depth " << depth;
+            }
             ++checked;
           }
           if (lp.feasible) {
