@@ -13,6 +13,7 @@ add_library(stplan_planner
   src/problem.cpp
   src/sequence_lp.cpp
   src/segment_clip.cpp
+  src/small_feasibility.cpp
   src/transition.cpp
   src/cell_search.cpp
   src/lattice_search.cpp

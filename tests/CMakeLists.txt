@@ -28,9 +28,10 @@ stplan_test(test_geometry
 stplan_test(test_planner
   SOURCES planner/planner_test.cpp planner/golden_test.cpp
   LIBS stplan_planner stplan_io)
-# The dense LP solver against Clp (internal headers of planner/src).
+# The dense LP solver and the small feasibility test against Clp (internal
+# headers of planner/src).
 stplan_test(test_lp
-  SOURCES planner/dense_lp_test.cpp
+  SOURCES planner/dense_lp_test.cpp planner/small_feasibility_test.cpp
   LIBS stplan_planner)
 target_include_directories(test_lp PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 # The lattice and reachable-set fallbacks, and the sequence LP's moves
