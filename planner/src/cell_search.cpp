@@ -301,9 +301,11 @@ class Search {
   // last segment z_k -> (goal, T) inside both cells: the path through z'
   // costs what the parent's does, so z' is optimal for the child's LP like
   // z_k (extendedCell()), and its progress along the segment guides the
-  // weighted keys. No LP. (Bench: plans 1-3 % earlier on the random fields,
-  // found with half the LPs; the improving phase, where such children at the
-  // parent's key would eat its expansions, does without.)
+  // weighted keys. No LP. (With the skip in expand(): the bench's random
+  // fields get plans 0.5-2.8 % earlier on average per row, with 30-65 %
+  // fewer LPs. In the improving phase such children, all at their parents'
+  // keys, spent its expansion budget for the same plans: figure4 at vmax 1.0
+  // 20 % slower.)
   void pushSlid(Node child, int parent) {
     const Node& par = nodes_[parent];
     const VecX& zk = lastPoint(par);
@@ -370,7 +372,6 @@ class Search {
     }
     return face;
   }
-
 
   // The node's cell with, for every piece whose face fails at (goal, T), the
   // face that keeps the relaxed segment z_k -> (goal, T) farthest off it, if
