@@ -135,8 +135,7 @@ Feasibility solve(int dim, const Box& box, const std::vector<Row>& rows, const V
 
 }  // namespace
 
-Feasibility smallFeasible(int dim, const Vec& lo,
-                          const Vec& hi, const std::vector<HalfSpace>& halfspaces) {
+Feasibility smallFeasible(int dim, const Vec& lo, const Vec& hi, const std::vector<HalfSpace>& halfspaces) {
   Box box{lo, hi, 1.0};
   for (int j = 0; j < dim; ++j) box.zmax = std::max({box.zmax, std::fabs(lo[j]), std::fabs(hi[j])});
   const double zmax = box.zmax;
