@@ -10,8 +10,8 @@ namespace {
 
 constexpr int kMaxLazyRounds = 200;
 
-bool hasRow(const std::vector<FaceRow>& rows, const FaceRow& r) {
-  return std::find(rows.begin(), rows.end(), r) != rows.end();
+std::uint64_t keyOf(const FaceRow& r) {
+  return (static_cast<std::uint64_t>(r.point) << 40) | (static_cast<std::uint64_t>(r.piece) << 16) | r.face;
 }
 
 }  // namespace
@@ -114,8 +114,12 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
     }
   }
 
-  // Face rows: a . z_i + b >= 0.
+  // Face rows: a . z_i + b >= 0. The keys of those in the LP, sorted: the
+  // hints run to hundreds among many obstacles.
   SequenceLp out;
+  std::vector<std::uint64_t> present;
+  present.reserve(hints.size() + 8);
+  auto inLp = [&](const FaceRow& r) { return std::binary_search(present.begin(), present.end(), keyOf(r)); };
   auto addFaceRow = [&](const FaceRow& r) {
     const SpaceTimeFace& f = p.pieces[r.piece].faces[r.face];
     cols.clear();
@@ -140,10 +144,11 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
     }
     lp.addRow(cols, vals, rhs, inf);
     out.rows.push_back(r);
+    present.insert(std::upper_bound(present.begin(), present.end(), keyOf(r)), keyOf(r));
   };
   out.feasible = true;
   for (const FaceRow& r : hints) {
-    if (r.point <= k + (goal_in_last ? 1 : 0) && !hasRow(out.rows, r)) addFaceRow(r);
+    if (r.point <= k + (goal_in_last ? 1 : 0) && !inLp(r)) addFaceRow(r);
   }
   if (!out.feasible) return out;
 
@@ -173,11 +178,10 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
       const Cell& here = *cells[std::min(i, k)];
       const Cell& before = *cells[i - 1];
       for (int j = 0; j < n_pieces; ++j) {
-        for (std::uint16_t f : {here[j], before[j]}) {
-          if (faceValue(p, j, f, zi) < -kRowTolerance) {
-            const FaceRow r{i, j, f};
-            if (!hasRow(violated, r)) violated.push_back(r);
-          }
+        if (faceValue(p, j, here[j], zi) < -kRowTolerance) violated.push_back({i, j, here[j]});
+        // Neighbouring cells share most faces: each once.
+        if (before[j] != here[j] && faceValue(p, j, before[j], zi) < -kRowTolerance) {
+          violated.push_back({i, j, before[j]});
         }
       }
     }
@@ -187,7 +191,7 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
       return out;
     }
     for (const FaceRow& r : violated) {
-      if (hasRow(out.rows, r)) {
+      if (inLp(r)) {
         // Already a row yet violated beyond tolerance: solver inaccuracy.
         out.feasible = false;
         return out;
