@@ -311,12 +311,12 @@ class Search {
     const VecX& zk = lastPoint(par);
     const VecX& g = par.points.back();
     double s = 1.0;
-    for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
-      for (const int face : {par.cell[j], child.cell[j]}) {
-        const double v0 = std::max(0.0, faceValue(p_, j, face, zk)), v1 = faceValue(p_, j, face, g);
-        if (v1 < 0.0) s = std::min(s, v0 / (v0 - v1));
-      }
-    }
+    auto clip = [&](int j, int face) {
+      const double v0 = std::max(0.0, faceValue(p_, j, face, zk)), v1 = faceValue(p_, j, face, g);
+      if (v1 < 0.0) s = std::min(s, v0 / (v0 - v1));
+    };
+    for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) clip(j, par.cell[j]);
+    clip(child.moved, child.cell[child.moved]);  // the one face the cells do not share
     child.key = par.key;
     child.points = par.points;
     child.points.insert(child.points.begin() + par.depth, VecX(zk + s * (g - zk)));

@@ -1,6 +1,7 @@
 #include "transition.h"
 
 #include <array>
+#include <cassert>
 #include <utility>
 #include <vector>
 
@@ -22,57 +23,46 @@ constexpr std::size_t kMaxSmallRows = 64;
 // outside every (piece, face) of `faces`? A solver failure counts as yes:
 // only a proved infeasibility may prune a move.
 bool regionFeasible(const Problem& p, const std::vector<std::pair<int, int>>& faces) {
-  const int d = p.dim;
-  if (d + 1 <= kMaxSmallDim && faces.size() + p.speed.dirs.size() <= kMaxSmallRows) {
-    thread_local std::vector<HalfSpace> hs;
-    hs.clear();
-    std::array<double, kMaxSmallDim> lo{}, hi{};
+  const int d = p.dim;  // 2 or 3: (x, t) fits a HalfSpace
+  assert(d + 1 <= kMaxSmallDim);
+  thread_local std::vector<HalfSpace> hs;
+  hs.clear();
+  for (const auto& [piece, f] : faces) {  // a . z >= -b
+    const SpaceTimeFace& face = p.pieces[piece].faces[f];
+    HalfSpace h;
+    for (int c = 0; c <= d; ++c) h.a[c] = face.a[c];
+    h.b = -face.b;
+    hs.push_back(h);
+  }
+  for (const VecX& dir : p.speed.dirs) {  // reachable: cap (t - t0) - dir . (x - x0) >= 0
+    HalfSpace h;
+    h.b = p.speed.cap * p.start[d];
     for (int c = 0; c < d; ++c) {
-      lo[c] = p.ws_min[c];
-      hi[c] = p.ws_max[c];
+      h.a[c] = -dir[c];
+      h.b -= dir[c] * p.start[c];
     }
-    lo[d] = p.t_start;
-    hi[d] = p.horizon;
-    for (const auto& [piece, f] : faces) {  // a . z >= -b
-      const SpaceTimeFace& face = p.pieces[piece].faces[f];
-      HalfSpace h;
-      for (int c = 0; c <= d; ++c) h.a[c] = face.a[c];
-      h.b = -face.b;
-      hs.push_back(h);
-    }
-    for (const VecX& dir : p.speed.dirs) {  // cap (t - t0) - dir . (x - x0) >= 0
-      HalfSpace h;
-      h.b = p.speed.cap * p.start[d];
-      for (int c = 0; c < d; ++c) {
-        h.a[c] = -dir[c];
-        h.b -= dir[c] * p.start[c];
-      }
-      h.a[d] = p.speed.cap;
-      hs.push_back(h);
-    }
+    h.a[d] = p.speed.cap;
+    hs.push_back(h);
+  }
+  std::array<double, kMaxSmallDim> lo{}, hi{};
+  for (int c = 0; c < d; ++c) {
+    lo[c] = p.ws_min[c];
+    hi[c] = p.ws_max[c];
+  }
+  lo[d] = p.t_start;
+  hi[d] = p.horizon;
+  if (hs.size() <= kMaxSmallRows) {
     const Feasibility answer = smallFeasible(d + 1, lo, hi, hs);
     if (answer != Feasibility::kUnsure) return answer == Feasibility::kFeasible;
   }
   LinearProgram lp;
-  for (int c = 0; c < d; ++c) lp.addColumn(p.ws_min[c], p.ws_max[c], 0.0);
-  lp.addColumn(p.t_start, p.horizon, 0.0);
+  for (int c = 0; c <= d; ++c) lp.addColumn(lo[c], hi[c], 0.0);
   std::vector<int> cols(d + 1);
   for (int c = 0; c <= d; ++c) cols[c] = c;
   std::vector<double> vals(d + 1);
-  for (const auto& [piece, f] : faces) {  // a . z + b >= 0
-    const SpaceTimeFace& face = p.pieces[piece].faces[f];
-    for (int c = 0; c <= d; ++c) vals[c] = face.a[c];
-    lp.addRow(cols, vals, -face.b, LinearProgram::kInf);
-  }
-  // Reachable from the start: dir . (x - x0) <= cap (t - t0).
-  for (const VecX& dir : p.speed.dirs) {
-    double rhs = -p.speed.cap * p.start[d];
-    for (int c = 0; c < d; ++c) {
-      vals[c] = dir[c];
-      rhs += dir[c] * p.start[c];
-    }
-    vals[d] = -p.speed.cap;
-    lp.addRow(cols, vals, -LinearProgram::kInf, rhs);
+  for (const HalfSpace& h : hs) {
+    for (int c = 0; c <= d; ++c) vals[c] = h.a[c];
+    lp.addRow(cols, vals, h.b, LinearProgram::kInf);
   }
   return lp.solve() != LinearProgram::Status::kInfeasible;
 }
