@@ -33,6 +33,8 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 
 add_subdirectory(planner)
+add_subdirectory(io)
+add_subdirectory(fields)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(stress)
@@ -50,26 +52,28 @@ if(STPLAN_FUZZ)
 endif()
 
 # Installation: the executable, the libraries, their public headers and a
-# CMake package so that another project can find_package(stplan).
+# CMake package with one component per library, so that another project
+# finds only what it links: find_package(stplan COMPONENTS planner io) needs
+# Eigen, Clp, Cbc and nlohmann-json, not Box2D, FreeType or OSMesa.
 include(CMakePackageConfigHelpers)
-set(STPLAN_LIBRARIES stplan_planner stplan_io)
-foreach(lib stplan_sim stplan_render stplan_stress)
-  if(TARGET ${lib})
-    list(APPEND STPLAN_LIBRARIES ${lib})
-  endif()
+set(STPLAN_COMPONENTS geometry planner io fields sim render stress)
+set(stplan_geometry_targets stplan_geometry)
+set(stplan_planner_targets stplan_lp stplan_planner)
+foreach(c io fields sim render stress)
+  set(stplan_${c}_targets stplan_${c})
 endforeach()
-install(TARGETS ${STPLAN_LIBRARIES}
-        EXPORT stplanTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(c ${STPLAN_COMPONENTS})
+  install(TARGETS ${stplan_${c}_targets}
+          EXPORT stplan-${c}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT stplan-${c} NAMESPACE stplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stplan)
+endforeach()
 install(TARGETS stplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir planner/include planner/io/include sim/include render/include stress/include)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
-    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  endif()
+foreach(dir planner/include io/include fields/include sim/include render/include stress/include)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(EXPORT stplanTargets NAMESPACE stplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stplan)
 configure_package_config_file(cmake/stplanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/stplanConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stplan)

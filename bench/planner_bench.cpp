@@ -24,7 +24,7 @@
 
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 #include "stplan/planner/planner.h"
 
 using namespace stplan;
@@ -80,7 +80,7 @@ void print(const Row& r) {
 }
 
 // One row per obstacle count: `runs` fields seeded first_seed, first_seed + 1, ...
-void fields(const std::string& name, const std::string& suffix, planner::FieldOptions f,
+void fieldRows(const std::string& name, const std::string& suffix, fields::FieldOptions f,
             std::uint64_t first_seed, std::initializer_list<int> counts, int runs, int max_obstacles,
             std::ofstream* log) {
   for (int n : counts) {
@@ -90,7 +90,7 @@ void fields(const std::string& name, const std::string& suffix, planner::FieldOp
     f.obstacles = n;
     for (int i = 0; i < runs; ++i) {
       f.seed = first_seed + static_cast<std::uint64_t>(i);
-      run(row, planner::generateField(f), {}, log);
+      run(row, fields::generateField(f), {}, log);
     }
     print(row);
   }
@@ -122,9 +122,9 @@ int main(int argc, char** argv) {
   {
     // Warm-up (page faults, the allocator's first growth), not measured: the
     // first row otherwise ran up to 60 % slow.
-    planner::FieldOptions warm;
+    fields::FieldOptions warm;
     warm.obstacles = 20;
-    for (int i = 0; i < 5; ++i) planner::plan(planner::generateField(warm));
+    for (int i = 0; i < 5; ++i) planner::plan(fields::generateField(warm));
   }
   if (paper) {
     try {
@@ -140,18 +140,18 @@ int main(int argc, char** argv) {
     } catch (const io::InputError& e) {
       std::printf("(figure4 skipped: %s)\n", e.what());
     }
-    planner::FieldOptions squares;  // issue 3: 10 m, moving squares, 2 pieces
+    fields::FieldOptions squares;  // issue 3: 10 m, moving squares, 2 pieces
     squares.max_pieces = 2;
     squares.workspace = 10.0;
-    fields("field", " x2 pieces", squares, 1000, {5, 10, 20, 50}, runs, max_obstacles, logp);
+    fieldRows("field", " x2 pieces", squares, 1000, {5, 10, 20, 50}, runs, max_obstacles, logp);
   }
   if (scaling) {
-    planner::FieldOptions mixed;  // issue 7: 20 m, squares and polygons, 1-4 pieces, up to 2x speed
+    fields::FieldOptions mixed;  // issue 7: 20 m, squares and polygons, 1-4 pieces, up to 2x speed
     mixed.max_pieces = 4;
     mixed.polygons = true;
     mixed.speed_ratio = 2.0;
     mixed.workspace = 20.0;
-    fields("scaling", " x1-4 r2", mixed, 5000, {10, 20, 50, 100, 200}, runs, max_obstacles, logp);
+    fieldRows("scaling", " x1-4 r2", mixed, 5000, {10, 20, 50, 100, 200}, runs, max_obstacles, logp);
   }
   return 0;
 }

@@ -4,19 +4,19 @@
 
 #include "commands.h"
 #include "stplan/io/io.h"
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 
 namespace stplan::cli {
 
 Action addGenerateCommand(CLI::App& app) {
   struct Args {
-    planner::FieldOptions field;
+    fields::FieldOptions field;
     std::string shapes = "box";
     std::vector<double> size;
     std::string output;
   };
   auto args = std::make_shared<Args>();
-  planner::FieldOptions& f = args->field;
+  fields::FieldOptions& f = args->field;
   CLI::App* sub = app.add_subcommand("generate", "Write a seeded random stplan-scenario/1 obstacle field");
   sub->add_option("--seed", f.seed, "random seed")->capture_default_str();
   sub->add_option("--obstacles", f.obstacles, "number of obstacles")
@@ -36,7 +36,7 @@ Action addGenerateCommand(CLI::App& app) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("-o,--output", args->output, "scenario file to write (default: print)");
   return [args] {
-    planner::FieldOptions field = args->field;
+    fields::FieldOptions field = args->field;
     field.boxes = args->shapes.find("box") != std::string::npos;
     field.polygons = args->shapes.find("polygon") != std::string::npos;
     if (!args->size.empty()) {
@@ -46,7 +46,7 @@ Action addGenerateCommand(CLI::App& app) {
       field.min_size = args->size[0];
       field.max_size = args->size[1];
     }
-    const std::string text = io::scenarioToJson(planner::generateField(field));
+    const std::string text = io::scenarioToJson(fields::generateField(field));
     if (args->output.empty()) std::cout << text;
     else io::writeFileAtomic(args->output, text);
     return kExitOk;

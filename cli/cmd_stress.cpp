@@ -29,7 +29,7 @@ Action addStressCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   args->options.field = stress::defaultStressField();
   stress::StressOptions& o = args->options;
-  planner::FieldOptions& f = o.field;
+  fields::FieldOptions& f = o.field;
   CLI::App* sub = app.add_subcommand(
       "stress", "Plan, check exactly and replay in Box2D many random fields; summary, report and failures "
                 "(exit 0 none collides and the checkers agree, 3 otherwise)");

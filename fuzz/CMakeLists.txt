@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 6). Built only with -DSTPLAN_FUZZ=ON and clang:
+# libFuzzer targets. Built only with -DSTPLAN_FUZZ=ON and clang:
 # scripts/fuzz.sh configures build-fuzz that way and runs every target.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "STPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
@@ -7,7 +7,7 @@ endif()
 # The code under test gets coverage instrumentation and both sanitizers; a
 # UBSan report aborts (no recovery) so that libFuzzer records it as a crash.
 set(STPLAN_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-foreach(lib stplan_planner stplan_io)
+foreach(lib stplan_geometry stplan_lp stplan_planner stplan_io)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${STPLAN_FUZZ_SAN} -g)
 endforeach()
 

@@ -16,5 +16,5 @@ target_include_directories(stplan_sim
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE src)
 target_link_libraries(stplan_sim
-  PUBLIC stplan_planner
+  PUBLIC stplan_geometry
   PRIVATE stplan_io box2d::box2d nlohmann_json::nlohmann_json)

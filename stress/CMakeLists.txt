@@ -21,7 +21,7 @@ target_include_directories(stplan_stress
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE src)
 target_link_libraries(stplan_stress
-  PUBLIC stplan_planner stplan_render
-  PRIVATE stplan_io stplan_sim nlohmann_json::nlohmann_json)
+  PUBLIC stplan_fields stplan_render
+  PRIVATE stplan_planner stplan_io stplan_sim nlohmann_json::nlohmann_json)
 # std::thread needs no extra library: glibc >= 2.34 (Debian 12) has pthreads in libc,
 # and no Threads dependency in the exported package keeps stplanConfig.cmake as it is.

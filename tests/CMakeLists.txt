@@ -22,27 +22,23 @@ function(stplan_test name)
   endif()
 endfunction()
 
+# One test executable per layer of planner/ (geometry, lp, search, planner).
 stplan_test(test_geometry
-  SOURCES planner/polytope_test.cpp planner/spacetime_test.cpp planner/hull3d_test.cpp
-  LIBS stplan_planner stplan_io)
+  SOURCES geometry/polytope_test.cpp geometry/spacetime_test.cpp geometry/hull3d_test.cpp
+          geometry/checker_test.cpp
+  LIBS stplan_geometry stplan_io)
+# The dense LP solver and the small feasibility test against Clp (internal headers).
+stplan_test(test_lp
+  SOURCES lp/dense_lp_test.cpp lp/small_feasibility_test.cpp
+  LIBS stplan_lp)
+# The sequence LP's moves and the lattice and reachable-set fallbacks
+# (internal headers of planner/src/search).
+stplan_test(test_search
+  SOURCES search/fallback_test.cpp search/sequence_lp_test.cpp
+  LIBS stplan_planner stplan_lp stplan_fields stplan_io)
 stplan_test(test_planner
   SOURCES planner/planner_test.cpp planner/golden_test.cpp
-  LIBS stplan_planner stplan_io)
-# The dense LP solver and the small feasibility test against Clp (internal
-# headers of planner/src).
-stplan_test(test_lp
-  SOURCES planner/dense_lp_test.cpp planner/small_feasibility_test.cpp
-  LIBS stplan_planner)
-target_include_directories(test_lp PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-# The lattice and reachable-set fallbacks, and the sequence LP's moves
-# (internal headers too).
-stplan_test(test_fallback
-  SOURCES planner/fallback_test.cpp planner/sequence_lp_test.cpp
-  LIBS stplan_planner stplan_io)
-target_include_directories(test_fallback PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-stplan_test(test_checker
-  SOURCES planner/checker_test.cpp
-  LIBS stplan_planner stplan_io)
+  LIBS stplan_planner stplan_fields stplan_io)
 stplan_test(test_io
   SOURCES io/scenario_reader_test.cpp io/plan_io_test.cpp
   LIBS stplan_planner stplan_io)
@@ -51,7 +47,7 @@ stplan_test(test_cli
   LIBS stplan_planner stplan_io)
 add_dependencies(test_cli stplan)
 
-# Hardening (issue 6): limits, degenerate geometry, the tolerance band,
+# Hardening: limits, degenerate geometry, the tolerance band,
 # determinism, and the replay of fuzz findings through the fuzz/ harnesses
 # (each compiled here with its libFuzzer entry point renamed).
 set(STPLAN_FUZZ_HARNESSES fuzz_scenario:stplanFuzzScenario fuzz_plan:stplanFuzzPlan
@@ -69,13 +65,13 @@ stplan_test(test_hardening
   SOURCES hardening/limits_test.cpp hardening/degenerate_test.cpp hardening/tolerance_test.cpp
           hardening/determinism_test.cpp hardening/crash_regression_test.cpp hardening/open_findings_test.cpp
           ${STPLAN_HARNESS_SOURCES}
-  LIBS stplan_planner stplan_io)
+  LIBS stplan_planner stplan_fields stplan_io)
 stplan_test(test_hardening_cli
   SOURCES hardening/determinism_cli_test.cpp hardening/stress_signal_test.cpp hardening/command_signal_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_hardening_cli stplan)
 
-# sim/: the Box2D replay (issue 4).
+# sim/: the Box2D replay.
 stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
           sim/agreement_test.cpp sim/report_test.cpp
@@ -85,7 +81,7 @@ stplan_test(test_sim_cli
   LIBS stplan_planner stplan_io)
 add_dependencies(test_sim_cli stplan)
 
-# render/: OSMesa frames, PNG, video and Figure 4 (issue 5).
+# render/: OSMesa frames, PNG, video and Figure 4.
 stplan_test(test_render
   SOURCES render/render_test.cpp render/png_video_test.cpp render/figure4_test.cpp
   LIBS stplan_render stplan_planner stplan_io)
@@ -94,14 +90,14 @@ stplan_test(test_render_cli
   LIBS stplan_render stplan_planner stplan_io)
 add_dependencies(test_render_cli stplan)
 
-# The certified optimum: plan --exact K (Cbc MILP) and the lower bound (issue 7).
+# The certified optimum: plan --exact K (Cbc MILP) and the lower bound.
 stplan_test(test_exact
   SOURCES planner/exact_test.cpp
-  LIBS stplan_planner stplan_io
+  LIBS stplan_planner stplan_fields stplan_io
   LABELS no_sanitizer)
 add_dependencies(test_exact stplan)
 
-# stress/: random-field stress runs, shards, merge and report (issue 8).
+# stress/: random-field stress runs, shards, merge and report.
 stplan_test(test_stress
   SOURCES stress/stress_summary_test.cpp
   LIBS stplan_stress stplan_planner stplan_io)

@@ -6,7 +6,7 @@
 
 #include <chrono>
 
-#include "problem.h"
+#include "search/problem.h"
 #include "stplan/planner/planner.h"
 
 namespace stplan::planner::internal {

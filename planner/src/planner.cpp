@@ -4,14 +4,14 @@
 #include <cmath>
 #include <optional>
 
-#include "cell_search.h"
+#include "search/cell_search.h"
 #include "exact_milp.h"
-#include "lattice_search.h"
+#include "search/lattice_search.h"
 #include "lower_bound.h"
-#include "path_cells.h"
-#include "reachable_set.h"
-#include "trajectory_of.h"
-#include "problem.h"
+#include "search/path_cells.h"
+#include "search/reachable_set.h"
+#include "search/trajectory_of.h"
+#include "search/problem.h"
 #include "stplan/planner/checker.h"
 
 namespace stplan::planner {

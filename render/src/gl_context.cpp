@@ -22,6 +22,7 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so
 namespace stplan::render::internal {
 
 GlContext::GlContext(int samples) : dummy_(4 * 4 * 4), requested_samples_(std::max(1, samples)) {
+  loadOpenGl();
   // The compatibility profile keeps the fixed-function pipeline, which is all
   // a 2D plot needs; OSMesa on llvmpipe grants a 4.5 compatibility context.
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,

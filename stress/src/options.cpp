@@ -35,13 +35,13 @@ std::string number(double v) {
   return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
 }
 
-std::string shapesLabel(const planner::FieldOptions& f) {
+std::string shapesLabel(const fields::FieldOptions& f) {
   if (f.boxes && f.polygons) return "box,polygon";
   return f.polygons ? "polygon" : "box";
 }
 
 /// The generator options every subcommand spells the same way.
-std::string fieldArgs(const planner::FieldOptions& f) {
+std::string fieldArgs(const fields::FieldOptions& f) {
   std::ostringstream s;
   s << " --pieces " << f.max_pieces << " --shapes " << shapesLabel(f) << " --speed-ratio " << number(f.speed_ratio)
     << " --size " << number(f.min_size) << " " << number(f.max_size) << " --workspace " << number(f.workspace)
@@ -54,8 +54,8 @@ std::string fieldArgs(const planner::FieldOptions& f) {
 
 std::string formatNumber(double v) { return number(v); }
 
-planner::FieldOptions defaultStressField() {
-  planner::FieldOptions f;
+fields::FieldOptions defaultStressField() {
+  fields::FieldOptions f;
   f.safety_margin = 0.02;
   return f;
 }
@@ -124,7 +124,7 @@ std::string obstacleListLabel(const std::vector<int>& obstacles) {
 }
 
 void validate(const StressOptions& o) {
-  const planner::FieldOptions& f = o.field;
+  const fields::FieldOptions& f = o.field;
   auto finite = [](double v) { return std::isfinite(v); };
   if (o.count < 1) throw io::InputError("--count: must be >= 1 (got " + std::to_string(o.count) + ")");
   if (o.count > 100000000) throw io::InputError("--count: at most 100000000 scenarios per run");
@@ -157,7 +157,7 @@ void validate(const StressOptions& o) {
 }
 
 std::string firstDifference(const StressOptions& a, const StressOptions& b) {
-  const planner::FieldOptions &f = a.field, &g = b.field;
+  const fields::FieldOptions &f = a.field, &g = b.field;
   if (a.seed != b.seed) return "seed";
   if (a.count != b.count) return "count";
   if (a.obstacles != b.obstacles) return "obstacles";
@@ -181,8 +181,8 @@ std::vector<long> shardIndices(const StressOptions& o) {
   return out;
 }
 
-planner::FieldOptions fieldFor(const StressOptions& o, long index) {
-  planner::FieldOptions f = o.field;
+fields::FieldOptions fieldFor(const StressOptions& o, long index) {
+  fields::FieldOptions f = o.field;
   f.seed = o.seed + static_cast<std::uint64_t>(index);
   f.obstacles = o.obstacles[static_cast<std::size_t>(index) % o.obstacles.size()];
   return f;
@@ -197,7 +197,7 @@ std::string runCommand(const StressOptions& o, const std::string& out_dir) {
 }
 
 std::string reproduceStressCommand(const StressOptions& o, long index, const std::string& out_dir) {
-  const planner::FieldOptions f = fieldFor(o, index);
+  const fields::FieldOptions f = fieldFor(o, index);
   std::ostringstream s;
   s << "stplan stress --count 1 --seed " << f.seed << " --obstacles " << f.obstacles << fieldArgs(f)
     << " --time-limit " << number(o.time_limit_s) << " --node-limit " << o.node_limit << " --dt " << number(o.dt)
@@ -206,7 +206,7 @@ std::string reproduceStressCommand(const StressOptions& o, long index, const std
 }
 
 std::string generateCommand(const StressOptions& o, long index, const std::string& scenario_file) {
-  const planner::FieldOptions f = fieldFor(o, index);
+  const fields::FieldOptions f = fieldFor(o, index);
   std::ostringstream s;
   s << "stplan generate --seed " << f.seed << " --obstacles " << f.obstacles << fieldArgs(f) << " -o "
     << scenario_file;

@@ -7,7 +7,7 @@
 
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 #include "stplan/planner/planner.h"
 #include "stplan/sim/replay.h"
 #include "stplan/sim/report_json.h"
@@ -46,11 +46,11 @@ std::string contactLine(const sim::ContactEvent& c) {
 ScenarioOutcome runScenario(const StressOptions& options, long index, const std::function<bool()>& stop) {
   ScenarioOutcome out;
   ScenarioResult& r = out.result;
-  const planner::FieldOptions field = fieldFor(options, index);
+  const fields::FieldOptions field = fieldFor(options, index);
   r.index = index;
   r.seed = field.seed;
   r.obstacles = field.obstacles;
-  out.scenario = planner::generateField(field);
+  out.scenario = fields::generateField(field);
 
   planner::PlannerOptions popt;
   popt.time_limit_s = options.time_limit_s;

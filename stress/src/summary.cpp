@@ -26,13 +26,13 @@ json toJson(const Percentiles& p) {
           {"p99", p.p99},     {"max", p.max}, {"mean", p.mean}};
 }
 
-const char* shapesLabel(const planner::FieldOptions& f) {
+const char* shapesLabel(const fields::FieldOptions& f) {
   if (f.boxes && f.polygons) return "box,polygon";
   return f.polygons ? "polygon" : "box";
 }
 
 json optionsToJson(const StressOptions& o) {
-  const planner::FieldOptions& f = o.field;
+  const fields::FieldOptions& f = o.field;
   return {{"seed", o.seed},
           {"count", o.count},
           {"obstacles", o.obstacles},

@@ -5,12 +5,15 @@
 
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 #include "stplan/planner/planner.h"
 #include "test_util.h"
 
 namespace stplan::planner {
 namespace {
+
+using fields::FieldOptions;
+using fields::generateField;
 
 using test::scenario2d;
 

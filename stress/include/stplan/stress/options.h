@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 
 namespace stplan::stress {
 
@@ -27,7 +27,7 @@ struct StressOptions {
   std::vector<int> obstacles{20};   ///< cycled: scenario k has obstacles[k % size()]
   /// The generator's options for every scenario; its seed and obstacle
   /// count are replaced per scenario.
-  planner::FieldOptions field;
+  fields::FieldOptions field;
   double time_limit_s = 10.0;       ///< planning budget per scenario, wall-clock s
   long node_limit = 200000;         ///< planner cell expansions per scenario
   double dt = 1e-3;                 ///< Box2D replay step, s
@@ -39,7 +39,7 @@ struct StressOptions {
 /// plan that grazes an obstacle (margin 0) is a contact in the replay and a
 /// pass in the exact checker; with a margin above the skin both must pass
 /// (README, "The band").
-planner::FieldOptions defaultStressField();
+fields::FieldOptions defaultStressField();
 
 /// "20", "5,10,20", "3..20" or "3-20" (a range expands to every count in
 /// it; parts may mix: "3..5,10"). io::InputError naming `option` for
@@ -64,7 +64,7 @@ std::string firstDifference(const StressOptions& a, const StressOptions& b);
 /// The scenario indices of the run's shard, ascending.
 std::vector<long> shardIndices(const StressOptions& options);
 /// The generator options of scenario `index`.
-planner::FieldOptions fieldFor(const StressOptions& options, long index);
+fields::FieldOptions fieldFor(const StressOptions& options, long index);
 
 /// The shortest text that reads back as the same double (commands must
 /// regenerate a field bit for bit).

@@ -1,0 +1,35 @@
+// A* over a space-time lattice: the robot steps between the points of a
+// grid of spacing h anchored at the start, one step (or a wait) per time
+// step, each step checked exactly against the obstacle pieces. Complete
+// only at the lattice's resolution, but its cost per state is tiny and it
+// does not care how many faces the obstacles have: the planner's fallback
+// for a first plan where the cell search stalls (a robot squeezed between
+// obstacles at the start leaves the cell search thousands of cells at one
+// space-time point).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <vector>
+
+#include "search/problem.h"
+
+namespace stplan::planner::internal {
+
+struct LatticeLimits {
+  std::chrono::steady_clock::time_point deadline;
+  std::function<bool()> should_stop;
+  long max_states = 2'000'000;  ///< lattice states stored before giving up
+};
+
+struct LatticePath {
+  /// Space-time points from the start to (goal, T), straight runs merged;
+  /// empty when no path was found.
+  std::vector<VecX> points;
+  long states = 0;  ///< lattice states stored
+};
+
+/// A collision-free path with steps of `spacing` (m) per axis.
+LatticePath latticePath(const Problem& problem, double spacing, const LatticeLimits& limits);
+
+}  // namespace stplan::planner::internal

@@ -1,0 +1,51 @@
+// The LP over a sequence of S-cells C_0..C_k (algorithm.md sections 3-4):
+// waypoints z_1..z_k with z_i in C_(i-1) and C_i, speed rows on every
+// segment, and a last point (goal, T) reached from z_k. Cell rows are
+// generated lazily: solve with a few, add every violated one, re-solve.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "search/problem.h"
+
+namespace stplan::planner::internal {
+
+/// One S-cell: the chosen face of every obstacle piece.
+using Cell = std::vector<std::uint16_t>;
+
+/// The row "point `point` is outside piece `piece` by face `face`".
+/// point 1..k are the waypoints, k + 1 the goal point.
+struct FaceRow {
+  int point = 0;
+  int piece = 0;
+  std::uint16_t face = 0;
+  bool operator==(const FaceRow&) const = default;
+};
+
+struct SequenceLp {
+  bool feasible = false;
+  double value = 0.0;          ///< objective: arrival T (min time) or length (m)
+  std::vector<VecX> points;    ///< z_1..z_k, then (goal, T)
+  std::vector<FaceRow> rows;   ///< the face rows the solution needed
+  int solves = 0;              ///< LP solves, including lazy re-solves
+};
+
+/// Solves the LP for `cells` from the fixed space-time point `from` in C_0
+/// (the start, or a waypoint the search keeps). With `goal_in_last`, the
+/// final point (goal, T) must lie in C_k too (a complete plan); without, the
+/// last segment ignores obstacles and its value is a lower bound on every
+/// plan through this cell sequence from `from` (the A* key). For the
+/// distance objectives the value counts the length from `from` only.
+SequenceLp solveSequenceLp(const Problem& problem, const VecX& from, const std::vector<const Cell*>& cells,
+                           const std::vector<FaceRow>& hints, bool goal_in_last);
+
+/// Value of face f of piece j at space-time point z (>= 0: outside the piece).
+inline double faceValue(const Problem& p, int piece, int face, const VecX& z) {
+  return p.pieces[piece].faces[face].eval(z);
+}
+
+/// Tolerance (m) below zero at which a face row counts as violated.
+inline constexpr double kRowTolerance = 1e-10;
+
+}  // namespace stplan::planner::internal
