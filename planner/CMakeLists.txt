@@ -36,6 +36,7 @@ target_link_libraries(stplan_lp PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CLP)
 # stplan::planner — the cell search over space-time cells (search/) and the
 # orchestration above it: plan(), the exact K-segment MILP, the lower bound.
 add_library(stplan_planner
+  src/search/budget.cpp
   src/search/problem.cpp
   src/search/sequence_lp.cpp
   src/search/transition.cpp
