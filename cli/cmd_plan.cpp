@@ -1,13 +1,29 @@
 // stplan plan SCENARIO [-o PLAN] [--vmax V] [--time-limit S] ...: the planner.
+// The plan goes to PLAN, or to stdout (no -o, or -o -) with the one-line
+// summary on stderr so that stdout stays a plan file.
 #include <iostream>
 #include <map>
 #include <memory>
 
 #include "commands.h"
+#include "option_checks.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/planner.h"
 
 namespace stplan::cli {
+
+namespace {
+
+const char* objectiveName(planner::ObjectiveType t) {
+  switch (t) {
+    case planner::ObjectiveType::kMinTime: return "min_time";
+    case planner::ObjectiveType::kFixedTime: return "fixed_time";
+    case planner::ObjectiveType::kMinDistance: return "min_distance";
+  }
+  return "min_time";
+}
+
+}  // namespace
 
 Action addPlanCommand(CLI::App& app) {
   struct Args {
@@ -20,26 +36,23 @@ Action addPlanCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
       "plan", "Plan a collision-free trajectory (exit 0 solved, 2 infeasible or failed)");
-  sub->add_option("SCENARIO", args->scenario, "stplan-scenario/1 file")->required();
-  sub->add_option("-o,--output", args->output, "write the stplan-plan/1 file here");
-  sub->add_option("--vmax", args->vmax, "robot speed limit, m/s (overrides robot.vmax)")
-      ->check(CLI::PositiveNumber);
+  sub->add_option("SCENARIO", args->scenario, "stplan-scenario/1 file (- reads stdin)")->required();
+  sub->add_option("-o,--output", args->output, "write the stplan-plan/1 file here (default, or -: stdout)");
+  sub->add_option("--vmax", args->vmax, "robot speed limit, m/s (overrides robot.vmax)")->check(positiveNumber());
   sub->add_option("--objective", args->objective, "min_time, fixed_time or min_distance")
-      ->check(CLI::IsMember({"min_time", "fixed_time", "min_distance"}));
-  sub->add_option("--final-time", args->final_time, "arrival time for fixed_time, s")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--speed-norm", args->speed_norm, "inf (per axis) or 2 (Euclidean)")
-      ->check(CLI::IsMember({"inf", "2"}));
+      ->check(oneOf({"min_time", "fixed_time", "min_distance"}));
+  sub->add_option("--final-time", args->final_time, "arrival time for fixed_time, s")->check(positiveNumber());
+  sub->add_option("--speed-norm", args->speed_norm, "inf (per axis) or 2 (Euclidean)")->check(oneOf({"inf", "2"}));
   sub->add_option("--time-limit", args->time_limit, "planning time budget, s")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_option("--node-limit", args->node_limit, "cell expansions budget")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, INT64_MAX));
   sub->add_option("--exact", args->exact,
                   "globally optimal min-time plan with exactly K segments (MILP, Cbc; "
                   "--time-limit applies; stats exact_proved and mip_gap)")
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, INT32_MAX));
   return [args] {
     const planner::Scenario scenario = io::readScenarioFile(args->scenario);
     planner::PlannerOptions options;
@@ -60,20 +73,26 @@ Action addPlanCommand(CLI::App& app) {
     if (effective.objective.type == planner::ObjectiveType::kFixedTime && !effective.objective.final_time) {
       throw io::InputError("--final-time: required by objective fixed_time");
     }
+    if (args->final_time && effective.objective.type != planner::ObjectiveType::kFixedTime) {
+      throw io::InputError("--final-time: only with objective fixed_time (give --objective fixed_time; the "
+                           "objective here is " + std::string(objectiveName(effective.objective.type)) + ")");
+    }
     const planner::Plan plan = planner::plan(scenario, options);
-    if (!args->output.empty()) io::writeFileAtomic(args->output, io::planToJson(plan));
-    std::cout << planner::toString(plan.status);
+    const std::string output = args->output.empty() ? "-" : args->output;
+    io::writeFileAtomic(output, io::planToJson(plan));
+    std::ostream& summary = output == "-" ? std::cerr : std::cout;
+    summary << planner::toString(plan.status);
     if (plan.status == planner::PlanStatus::kSolved) {
-      std::cout << ": arrival " << plan.arrivalTime() << " s, length " << plan.length() << " m, "
+      summary << ": arrival " << plan.arrivalTime() << " s, length " << plan.length() << " m, "
                 << plan.trajectory.size() << " waypoints";
       if (args->exact > 0) {
-        std::cout << (plan.stats.at("exact_proved") > 0.0 ? ", optimal (proved)" : ", not proved optimal")
+        summary << (plan.stats.at("exact_proved") > 0.0 ? ", optimal (proved)" : ", not proved optimal")
                   << ", MIP gap " << plan.stats.at("mip_gap");
       }
     } else {
-      std::cout << ": " << plan.reason;
+      summary << ": " << plan.reason;
     }
-    std::cout << " (" << plan.stats.at("plan_seconds") * 1e3 << " ms)\n";
+    summary << " (" << plan.stats.at("plan_seconds") * 1e3 << " ms)\n";
     return plan.status == planner::PlanStatus::kSolved ? kExitOk : kExitNoPlan;
   };
 }

@@ -1,6 +1,8 @@
 // stplan render SCENARIO [PLAN...] --times 0,1,2 [--size 800] -o DIR
 //                                  [--video FILE.mp4 [--fps 30]] [--frames DIR]:
-// headless pictures of a scenario and its plans (OSMesa).
+// headless pictures of a scenario and its plans (OSMesa). SIGINT/SIGTERM
+// stop a motion between frames (exit 130/143): the frames written so far
+// stay, an unfinished video is removed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,9 @@
 #include <set>
 
 #include "commands.h"
+#include "frame_progress.h"
+#include "option_checks.h"
+#include "stop_signals.h"
 #include "stplan/io/io.h"
 #include "stplan/render/figure4.h"
 #include "stplan/render/png.h"
@@ -58,13 +63,19 @@ Action addRenderCommand(CLI::App& app) {
   sub->add_option("SCENARIO", args->scenario, "stplan-scenario/1 file")->required();
   sub->add_option("PLAN", args->plans, "stplan-plan/1 files, one robot each");
   sub->add_option("--times", args->times, "times to draw, s, e.g. 0,1,2 (one PNG each into -o DIR)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(nonNegativeNumber());
   sub->add_option("-o,--output", args->output, "folder for the --times PNGs");
-  sub->add_option("--size", args->size, "frame width and height, px")->capture_default_str();
+  sub->add_option("--size", args->size, "frame width and height, px")
+      ->capture_default_str()
+      ->check(integerIn(kMinSize, kMaxSize));
   sub->add_option("--video", args->video, "write the motion as an H.264 .mp4 through ffmpeg");
   sub->add_option("--frames", args->frames, "write the motion as a PNG sequence into this folder");
-  sub->add_option("--fps", args->fps, "frames per second of --video and --frames")->capture_default_str();
-  sub->add_option("--end", args->end, "end of --video and --frames, s (default: the latest arrival)");
+  sub->add_option("--fps", args->fps, "frames per second of --video and --frames")
+      ->capture_default_str()
+      ->check(integerIn(1, 240));
+  sub->add_option("--end", args->end, "end of --video and --frames, s (default: the latest arrival)")
+      ->check(nonNegativeNumber());
   return [args] {
     // Every option is checked before anything is loaded or written.
     if (args->times.empty() && args->video.empty() && args->frames.empty()) {
@@ -72,18 +83,15 @@ Action addRenderCommand(CLI::App& app) {
     }
     if (!args->times.empty() && args->output.empty()) throw io::InputError("-o: required with --times");
     if (args->times.empty() && !args->output.empty()) throw io::InputError("--times: required with -o");
-    if (args->size < kMinSize || args->size > kMaxSize) {
-      throw io::InputError("--size: must be between " + std::to_string(kMinSize) + " and " +
-                           std::to_string(kMaxSize) + " px, not " + std::to_string(args->size));
+    if (!args->video.empty() && args->size % 2) {
+      throw io::InputError("--size: must be even for --video, not " + std::to_string(args->size));
     }
-    if (!args->video.empty() && args->size % 2) throw io::InputError("--size: must be even for --video");
-    if (args->fps < 1 || args->fps > 240) throw io::InputError("--fps: must be between 1 and 240");
     std::set<std::string> names;
     for (double t : args->times) {
-      if (!std::isfinite(t) || t < 0) throw io::InputError("--times: must be finite and >= 0, not " + std::to_string(t));
-      if (!names.insert(timeFileName(t)).second) throw io::InputError("--times: " + std::to_string(t) + " is given twice");
+      if (!names.insert(timeFileName(t)).second) {
+        throw io::InputError("--times: must not repeat a time, " + std::to_string(t) + " is given twice");
+      }
     }
-    if (args->end && (!std::isfinite(*args->end) || *args->end < 0)) throw io::InputError("--end: must be >= 0");
     if (!args->video.empty() && render::findProgram("ffmpeg").empty()) {
       throw io::InputError("--video: ffmpeg is not installed (not found on PATH); install it or use --frames DIR");
     }
@@ -116,10 +124,23 @@ Action addRenderCommand(CLI::App& app) {
     }
     if (!args->video.empty() || !args->frames.empty()) {
       const double end = args->end ? *args->end : defaultEnd(scenario, tracks);
+      const std::vector<double> times = render::frameTimes(end, args->fps);
+      FrameProgress progress(static_cast<long>(times.size()), args->video.empty() ? args->frames : args->video);
+      StopSignals signals;
+      long done = 0;
+      // writeMotion polls this before each frame: the frames done so far.
+      auto poll = [&] {
+        progress.update(done++);
+        return stopRequested();
+      };
       const int n = render::writeMotion(
-          render::frameTimes(end, args->fps),
-          [&](double t) { return render::renderMotionFrame(renderer, scenario, tracks, t, size); }, args->video,
-          args->frames, {.fps = args->fps});
+          times, [&](double t) { return render::renderMotionFrame(renderer, scenario, tracks, t, size); },
+          args->video, args->frames, {.fps = args->fps}, poll);
+      if (stopRequested()) {
+        return reportStop("render", std::to_string(n) + " of " + std::to_string(times.size()) + " frames done" +
+                                        (args->video.empty() ? "" : ", no video written"));
+      }
+      progress.finish(n);
       if (!args->video.empty()) std::cout << "wrote " << args->video << " (" << n << " frames, " << args->fps << " fps)\n";
       if (!args->frames.empty()) std::cout << "wrote " << n << " frames into " << args->frames << "\n";
     }

@@ -1,6 +1,7 @@
 // stplan run SCENARIO... [--junit FILE] [-o DIR]: for each scenario plan,
 // check exactly and replay in Box2D; one JUnit test case per scenario (the
-// CI mode). Exit 0 when every scenario passes, 3 when any fails.
+// CI mode). Exit 0 when every scenario passes, 3 when any plan is invalid
+// or collides, else 2 when any has no plan.
 // SIGINT/SIGTERM stop it between scenarios or inside a plan or replay
 // (exit 130/143); the files written by then are complete.
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "option_checks.h"
 #include "stop_signals.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
@@ -18,6 +20,7 @@
 #include "stplan/sim/junit.h"
 #include "stplan/sim/replay.h"
 #include "stplan/sim/report_json.h"
+#include "stplan/sim/skin_note.h"
 
 namespace stplan::cli {
 
@@ -101,7 +104,9 @@ Outcome runOne(const std::string& stem, const planner::Scenario& sc, const plann
     const std::string first = replay.contacts.empty()
                                   ? (replay.problems.empty() ? std::string("invalid") : replay.problems.front())
                                   : contactLine(replay.contacts.front());
-    fail(o, replay.collision_free ? "invalid" : "collision", "Box2D replay: " + first, joined(replay.problems));
+    const std::string note = sim::skinNote(replay, exact);
+    fail(o, replay.collision_free ? "invalid" : "collision",
+         "Box2D replay: " + first + (note.empty() ? "" : " (" + note + ")"), joined(replay.problems));
     return o;
   }
   ok << ", replay clearance " << replay.min_clearance << " m, " << replay.steps << " steps";
@@ -120,19 +125,25 @@ Action addRunCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
-      "run", "Plan, check exactly and replay in Box2D each scenario; JUnit for CI (exit 0 all pass, 3 any fails)");
+      "run", "Plan, check exactly and replay in Box2D each scenario; JUnit for CI (exit 0 all pass, 2 a scenario "
+             "has no plan, 3 a plan is invalid or collides)");
   sub->add_option("SCENARIO", args->scenarios, "stplan-scenario/1 files")->required();
   sub->add_option("--junit", args->junit, "write a JUnit XML report here, one test case per scenario");
   sub->add_option("-o,--output", args->output, "write <name>.plan.json, .check.json, .replay.json into this folder");
-  sub->add_option("--dt", args->dt, "largest replay step, s (> 0)")->capture_default_str();
-  sub->add_option("--time-limit", args->time_limit, "planning time budget per scenario, s (> 0)")->capture_default_str();
+  sub->add_option("--dt", args->dt, "largest replay step, s")->capture_default_str()->check(positiveNumber());
+  sub->add_option("--time-limit", args->time_limit, "planning time budget per scenario, s")
+      ->capture_default_str()
+      ->check(positiveNumber());
   return [args] {
-    if (!(args->dt > 0.0) || !std::isfinite(args->dt)) throw io::InputError("--dt: must be > 0 s and finite");
-    if (!(args->time_limit > 0.0)) throw io::InputError("--time-limit: must be > 0 s");
     // Read every scenario first: bad input stops the run before any output.
     std::vector<std::pair<std::string, planner::Scenario>> scenarios;
     for (const std::string& path : args->scenarios) {
       scenarios.emplace_back(std::filesystem::path(path).stem().string(), io::readScenarioFile(path));
+      try {
+        if (scenarios.back().second.dim() == 2) sim::requireReplayable(scenarios.back().second);
+      } catch (const std::invalid_argument& e) {
+        throw io::InputError(path + ": " + e.what());
+      }
     }
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       for (std::size_t k = 0; k < i; ++k) {
@@ -150,13 +161,14 @@ Action addRunCommand(CLI::App& app) {
     popt.should_stop = stopRequested;
     ropt.should_stop = stopRequested;
     std::vector<sim::JUnitCase> cases;
-    int failures = 0;
+    int failures = 0, no_plans = 0;
     for (const auto& [stem, sc] : scenarios) {
       if (stopRequested()) break;
       const Outcome o = runOne(stem, sc, popt, ropt, args->output);
       if (stopRequested()) break;  // its outcome is the stop's, not the scenario's
       std::cout << stem << ": " << o.summary << "\n";
       failures += o.test_case.failed ? 1 : 0;
+      no_plans += o.test_case.failure_type == "no_plan" ? 1 : 0;
       cases.push_back(o.test_case);
     }
     if (stopRequested()) {
@@ -166,7 +178,8 @@ Action addRunCommand(CLI::App& app) {
     }
     if (!args->junit.empty()) io::writeFileAtomic(args->junit, sim::junitXml("stplan run", cases));
     std::cout << cases.size() - failures << " of " << cases.size() << " scenarios passed\n";
-    return failures == 0 ? kExitOk : kExitInvalid;
+    if (failures > no_plans) return kExitInvalid;
+    return failures > 0 ? kExitNoPlan : kExitOk;
   };
 }
 

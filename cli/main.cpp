@@ -1,9 +1,11 @@
 #include <malloc.h>
 
+#include <algorithm>
 #include <iostream>
 #include <vector>
 
 #include "commands.h"
+#include "option_checks.h"
 #include "stplan/io/io.h"
 
 int main(int argc, char** argv) {
@@ -32,10 +34,29 @@ int main(int argc, char** argv) {
   add(addGenerateCommand);
   add(addStressCommand);
   add(addStressMergeCommand);
+  // A mistyped subcommand: CLI11 would only say that one is required.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& [sub, action] : commands) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::string near = nearestName(argv[1], names);
+      std::cerr << "stplan: error: unknown subcommand \"" << argv[1] << "\""
+                << (near.empty() ? "" : " (did you mean \"" + near + "\"?)") << "; see stplan --help\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+    // The same one line as every other bad input, and where to look.
+    std::string help = "stplan";
+    for (const auto& [sub, action] : commands) {
+      if (sub->parsed()) help += " " + sub->get_name();
+    }
+    std::cerr << "stplan: error: " << e.what() << " (see " << help << " --help)\n";
+    return kExitBadInput;
   }
   try {
     for (auto& [sub, action] : commands) {

@@ -1,6 +1,6 @@
 // SIGINT / SIGTERM as an orderly stop for the long commands (figure4, run,
-// stress): the handler only sets a flag, which the work loops poll between
-// units of work, so every file written is complete (issue 6).
+// render, stress): the handler only sets a flag, which the work loops poll
+// between units of work, so every file written is complete.
 #pragma once
 
 #include <signal.h>

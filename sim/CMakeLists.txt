@@ -7,6 +7,8 @@ add_library(stplan_sim
   src/step_clock.cpp
   src/replay_world.cpp
   src/replay.cpp
+  src/replay_range.cpp  # positions Box2D floats can hold
+  src/skin_note.cpp
   src/report_json.cpp
   src/junit.cpp
 )

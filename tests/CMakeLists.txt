@@ -109,3 +109,10 @@ stplan_test(test_stress_cli
   SOURCES stress/stress_cli_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_stress_cli stplan)
+
+# docs/: the JSON Schemas against every scenario and every written file
+# (python3-jsonschema), the links of README.md and docs/.
+stplan_test(test_docs
+  SOURCES docs/docs_test.cpp
+  LIBS stplan_planner stplan_io)
+add_dependencies(test_docs stplan)

@@ -1,4 +1,4 @@
-# stplan::io — the JSON files of ../shared/formats.md; the only JSON user.
+# stplan::io — the JSON files of docs/formats.md; the only JSON user.
 add_library(stplan_io
   src/json_reader.cpp
   src/scenario_reader.cpp

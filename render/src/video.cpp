@@ -1,5 +1,6 @@
 #include "stplan/render/video.h"
 
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -7,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,6 +42,15 @@ class IgnoreSigpipe {
  private:
   void (*previous_)(int);
 };
+
+/// Waits for `pid`; its wait status, -1 when it cannot be had.
+int waitFor(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return status;
+}
 
 }  // namespace
 
@@ -77,8 +89,36 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, const V
       << width << "x" << height << " -r " << options.fps << " -i - -c:v libx264 -preset "
       << shellQuote(options.preset) << " -tune " << shellQuote(options.tune) << " -crf " << options.crf
       << " -pix_fmt yuv420p -movflags +faststart -f mp4 " << shellQuote(tmp_path_);
-  pipe_ = ::popen(cmd.str().c_str(), "w");
-  if (!pipe_) throw std::runtime_error(path + ": cannot start ffmpeg");
+  // ffmpeg runs in a process group of its own: a Ctrl-C at the terminal
+  // reaches this process only, which stops in order and discards the
+  // unfinished video, instead of ffmpeg dying with an error of its own.
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(path + ": cannot start ffmpeg (no pipe)");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  const std::string shell_cmd = cmd.str();
+  char* argv[] = {const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(shell_cmd.c_str()), nullptr};
+  const int spawned = ::posix_spawn(&pid_, "/bin/sh", &actions, &attr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  ::close(fds[0]);
+  if (spawned != 0) {
+    ::close(fds[1]);
+    pid_ = -1;
+    throw std::runtime_error(path + ": cannot start ffmpeg");
+  }
+  pipe_ = ::fdopen(fds[1], "w");
+  if (!pipe_) {
+    ::close(fds[1]);
+    waitFor(pid_);
+    pid_ = -1;
+    throw std::runtime_error(path + ": cannot start ffmpeg");
+  }
 }
 
 VideoWriter::~VideoWriter() { discard(); }
@@ -86,8 +126,10 @@ VideoWriter::~VideoWriter() { discard(); }
 void VideoWriter::discard() noexcept {
   if (pipe_) {
     IgnoreSigpipe guard;
-    ::pclose(pipe_);
+    std::fclose(pipe_);  // ffmpeg sees the end of its input and exits
     pipe_ = nullptr;
+    waitFor(pid_);
+    pid_ = -1;
   }
   if (!tmp_path_.empty()) {
     std::error_code ec;
@@ -115,9 +157,11 @@ void VideoWriter::finish() {
   int status;
   {
     IgnoreSigpipe guard;
-    status = ::pclose(pipe_);
+    std::fclose(pipe_);
+    status = waitFor(pid_);
   }
   pipe_ = nullptr;
+  pid_ = -1;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     discard();
     throw std::runtime_error(path_ + ": ffmpeg failed (exit status " +

@@ -130,6 +130,7 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
   }
   if (tr.empty()) throw std::invalid_argument("trajectory: empty, nothing to replay");
   if (!(opt.dt > 0.0) || !std::isfinite(opt.dt)) throw std::invalid_argument("dt: must be > 0 and finite");
+  requireReplayable(sc, tr);  // before any float reaches Box2D
 
   ReplayReport r;
   r.dt = opt.dt;
@@ -155,7 +156,9 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
                                 std::to_string(opt.max_steps));
   }
   const VecX frame = (sc.workspace.min + sc.workspace.max) * 0.5;
-  r.band = clearanceBand(radius, frameExtent(sc, shapes, frame, r.t_end));
+  const double extent = frameExtent(sc, shapes, frame, r.t_end);
+  requireReplayReach(extent);  // an obstacle moving for ever, by t_end
+  r.band = clearanceBand(radius, extent);
   // The swept test works in body frames, whose float coordinates are at
   // least as accurate as the world frame's: half the slack is its share.
   const double sweep_slack = 0.5 * r.band.slack;

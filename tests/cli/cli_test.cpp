@@ -81,7 +81,7 @@ TEST(Cli, PlanThenCheck) {
 TEST(Cli, PlanInfeasibleAndBadOptions) {
   const auto dir = tempDir("cli_plan_bad");
   const std::string out = (dir / "p.json").string();
-  const RunResult r = runStplan("plan " + sourcePath("scenarios/infeasible.json") + " -o " + out);
+  const RunResult r = runStplan("plan " + sourcePath("scenarios/negative/infeasible.json") + " -o " + out);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(io::readFile(out).find("\"status\": \"infeasible\""), std::string::npos);
   EXPECT_EQ(runStplan("plan " + sourcePath("scenarios/wait.json") + " --vmax -1").status, 1);

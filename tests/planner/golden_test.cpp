@@ -71,7 +71,7 @@ TEST(Golden, InfeasibleWithinTheHorizon) {
   EXPECT_EQ(p.status, PlanStatus::kInfeasible);
   EXPECT_FALSE(p.reason.empty());
   // With a longer horizon the wall moves away at t = 25 and the robot gets through.
-  Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/infeasible.json"));
+  Scenario sc = io::readScenarioFile(test::sourcePath("scenarios/negative/infeasible.json"));
   sc.horizon = 40.0;
   PlannerOptions o;
   o.time_limit_s = kTestTimeLimit;

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <set>
 
 namespace stplan::io::internal {
 
@@ -16,6 +17,59 @@ const char* typeName(const json& v) {
   if (v.is_null()) return "null";
   return "something else";
 }
+
+/// Follows the parser's events to know the JSON path of the current value
+/// and refuses a key named twice in one object (nlohmann::json would keep
+/// the last silently, so a file could say two things and mean one).
+class DuplicateKeys {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        element();
+        frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) throw InputError(path() + ": duplicate key (named twice in one object)");
+        break;
+      }
+      case json::parse_event_t::value:
+        element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t next;  // index of the array's next element
+    std::string key;   // the object's current key
+    std::set<std::string> keys;
+  };
+
+  void element() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().next;
+  }
+
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.array) p += "[" + std::to_string(f.next - 1) + "]";
+      else p += (p.empty() ? "" : ".") + f.key;
+    }
+    return p;
+  }
+
+  std::vector<Frame> frames_;
+};
 
 }  // namespace
 
@@ -98,7 +152,10 @@ json parseJson(const std::string& text, const std::string& what) {
     throw InputError(what + ": nested deeper than " + std::to_string(Limits::kMaxDepth) + " levels");
   }
   try {
-    return json::parse(text);
+    DuplicateKeys duplicates;
+    return json::parse(text, [&](int depth, json::parse_event_t event, json& parsed) {
+      return duplicates(depth, event, parsed);
+    });
   } catch (const json::parse_error& e) {
     std::size_t line = 1, column = 1;
     const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
@@ -184,6 +241,23 @@ planner::VecX Node::vec(int dim) const {
   planner::VecX v(dim);
   for (int i = 0; i < dim; ++i) v[i] = at(static_cast<std::size_t>(i)).number();
   return v;
+}
+
+void expectFormat(const Node& root, const std::string& expected) {
+  const Node format = root.at("format");
+  const std::string got = format.string();
+  if (got == expected) return;
+  static const char* const kNames[][2] = {{"stplan-scenario/1", "a scenario file"},
+                                          {"stplan-plan/1", "a plan file"},
+                                          {"stplan-validation/1", "a validation report"}};
+  for (const auto& [name, what] : kNames) {
+    if (got == name) {
+      format.fail("this is " + std::string(what) + " (\"" + got + "\"), not " +
+                  (expected == "stplan-plan/1" ? "a plan" : "a scenario") +
+                  "; the scenario comes first, then the plan (stplan check SCENARIO PLAN)");
+    }
+  }
+  format.fail("must be \"" + expected + "\", not \"" + got + "\"");
 }
 
 }  // namespace stplan::io::internal

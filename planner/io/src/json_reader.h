@@ -2,6 +2,7 @@
 // value, so that each error names the field: "obstacles[2].motion[1].duration".
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -45,12 +46,16 @@ class Node {
 
   double number() const;  ///< finite number
   std::string string() const;
-  std::size_t arraySize(std::size_t min, std::size_t max) const;
+  std::size_t arraySize(std::size_t min, std::size_t max = SIZE_MAX) const;
   planner::VecX vec(int dim) const;  ///< array of exactly `dim` finite numbers
 
  private:
   const json& value_;
   std::string path_;
 };
+
+/// Requires root.format == `expected`. Another stplan format gets a message
+/// saying which file it is and which argument comes first.
+void expectFormat(const Node& root, const std::string& expected);
 
 }  // namespace stplan::io::internal

@@ -104,11 +104,8 @@ std::string planToJson(const Plan& plan) {
 Plan parsePlan(const std::string& text, int dim) {
   const json doc = internal::parseJson(text, "plan");
   const Node root(doc, "");
-  if (!doc.is_object()) root.fail("must be an object");
-  const Node format = root.at("format");
-  if (format.string() != kPlanFormat) {
-    format.fail("must be \"" + std::string(kPlanFormat) + "\", not \"" + format.string() + "\"");
-  }
+  if (!doc.is_object()) root.fail("must be an object, the stplan-plan/1 document");
+  internal::expectFormat(root, kPlanFormat);
   Plan plan;
   if (root.has("scenario")) plan.scenario = root.at("scenario").string();
   const Node status = root.at("status");
@@ -119,7 +116,7 @@ Plan parsePlan(const std::string& text, int dim) {
   else status.fail("must be \"solved\", \"infeasible\" or \"failed\", not \"" + s + "\"");
   if (root.has("reason")) plan.reason = root.at("reason").string();
   const Node rows = root.at("trajectory");
-  const std::size_t n = rows.arraySize(plan.status == PlanStatus::kSolved ? 1 : 0, Limits::kMaxRows);
+  const std::size_t n = rows.arraySize(plan.status == PlanStatus::kSolved ? 1 : 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Node row = rows.at(i);
     const VecX values = [&] {

@@ -59,7 +59,7 @@ ConvexPolytope readShape(const Node& n, int dim, ShapeKind& kind) {
 }
 
 std::vector<MotionPiece> readMotion(const Node& n, int dim) {
-  const std::size_t count = n.arraySize(1, Limits::kMaxPieces);
+  const std::size_t count = n.arraySize(1);
   std::vector<MotionPiece> pieces;
   for (std::size_t k = 0; k < count; ++k) {
     const Node p = n.at(k);
@@ -90,12 +90,12 @@ std::vector<MotionPiece> readMotion(const Node& n, int dim) {
 Scenario parseScenario(const std::string& text) {
   const internal::json doc = internal::parseJson(text, "scenario");
   const Node root(doc, "");
+  // The format first: a plan given where the scenario belongs (swapped
+  // arguments) is named as such, not as a list of unknown keys.
+  if (!doc.is_object()) root.fail("must be an object, the stplan-scenario/1 document");
+  internal::expectFormat(root, kScenarioFormat);
   root.expectObject({"format", "name", "description", "workspace", "horizon", "robot",
                      "objective", "obstacles"});
-  const Node format = root.at("format");
-  if (format.string() != kScenarioFormat) {
-    format.fail("must be \"" + std::string(kScenarioFormat) + "\", not \"" + format.string() + "\"");
-  }
   Scenario sc;
   if (root.has("name")) sc.name = root.at("name").string();
   if (root.has("description")) sc.description = root.at("description").string();
@@ -169,7 +169,7 @@ Scenario parseScenario(const std::string& text) {
 
   if (root.has("obstacles")) {
     const Node obs = root.at("obstacles");
-    const std::size_t count = obs.arraySize(0, Limits::kMaxObstacles);
+    const std::size_t count = obs.arraySize(0);
     std::set<std::string> ids;
     for (std::size_t j = 0; j < count; ++j) {
       const Node o = obs.at(j);

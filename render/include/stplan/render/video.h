@@ -47,7 +47,8 @@ class VideoWriter {
 
   std::string path_, tmp_path_;
   int width_, height_;
-  FILE* pipe_ = nullptr;
+  FILE* pipe_ = nullptr;  ///< ffmpeg's standard input
+  int pid_ = -1;          ///< ffmpeg's (its shell's) process id
   int frames_ = 0;
 };
 

@@ -121,12 +121,24 @@ struct StepView {
 };
 
 /// Replays `trajectory` of the 2D `scenario`. Throws std::invalid_argument
-/// for a 3D scenario, an empty trajectory, a bad dt, or more than
-/// options.max_steps steps. `on_step`, when set, sees every step.
+/// for a 3D scenario, an empty trajectory, a bad dt, more than
+/// options.max_steps steps, or positions beyond kMaxReplayReach. `on_step`, when set, sees every step.
 ReplayReport replayTrajectory(const planner::Scenario& scenario,
                               const planner::Trajectory& trajectory,
                               const ReplayOptions& options = {},
                               const std::function<void(const StepView&)>& on_step = {});
+
+/// Box2D stores positions as floats about the workspace centre; within this
+/// distance of it the float slack of ClearanceBand (2 um + 16 * 2^-24 *
+/// extent) stays below the 1 cm skin. Farther positions are refused, m.
+inline constexpr double kMaxReplayReach = 1e4;
+
+/// Throws std::invalid_argument, naming the field, when a position of the
+/// scenario (the workspace, every obstacle at every motion switch) or of the
+/// trajectory lies farther than kMaxReplayReach from the workspace centre.
+void requireReplayable(const planner::Scenario& scenario, const planner::Trajectory& trajectory = {});
+/// The same for the farthest any body gets over a whole replay, m.
+void requireReplayReach(double extent);
 
 /// The band of ReplayReport::band for a scenario and a replay whose Box2D
 /// coordinates stay within `extent` m of the world origin.

@@ -1,4 +1,4 @@
-// The replay's report as stplan-validation/1 (../shared/formats.md), with
+// The replay's report as stplan-validation/1 (docs/formats.md), with
 // "method": "box2d" and the replay's own fields added.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The fields of stplan-validation/1 (../shared/formats.md) that every
+// The fields of stplan-validation/1 (docs/formats.md) that every
 // validation method writes, for the exact checker's report (report_io.cpp)
 // and the Box2D replay's (sim/src/report_json.cpp). Templates over the JSON
 // type (nlohmann::ordered_json) and the report (planner::CheckReport,
