@@ -11,6 +11,8 @@
 #include <memory>
 
 #include "commands.h"
+#include "frame_progress.h"
+#include "option_checks.h"
 #include "stop_signals.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
@@ -95,15 +97,19 @@ Action addFigure4Command(CLI::App& app) {
   sub->add_option("-o,--output", args->output, "output folder")->capture_default_str();
   sub->add_option("--scenario", args->scenario, "the Figure 4 scenario")->capture_default_str();
   sub->add_flag("--frames", args->frames, "write the motion as a PNG sequence instead of figure4.mp4");
-  sub->add_option("--fps", args->fps, "frames per second of the motion")->capture_default_str();
-  sub->add_option("--panel-size", args->panel_px, "side of one figure panel, px")->capture_default_str();
-  sub->add_option("--video-size", args->video_px, "side of a video frame, px (even)")->capture_default_str();
+  sub->add_option("--fps", args->fps, "frames per second of the motion")
+      ->capture_default_str()
+      ->check(integerIn(1, 240));
+  sub->add_option("--panel-size", args->panel_px, "side of one figure panel, px")
+      ->capture_default_str()
+      ->check(integerIn(200, 2000));
+  sub->add_option("--video-size", args->video_px, "side of a video frame, px (even)")
+      ->capture_default_str()
+      ->check(integerIn(64, 4096));
   return [args] {
     const auto start = std::chrono::steady_clock::now();
-    if (args->fps < 1 || args->fps > 240) throw io::InputError("--fps: must be between 1 and 240");
-    if (args->panel_px < 200 || args->panel_px > 2000) throw io::InputError("--panel-size: must be between 200 and 2000");
-    if (args->video_px < 64 || args->video_px > 4096 || args->video_px % 2) {
-      throw io::InputError("--video-size: must be even and between 64 and 4096");
+    if (args->video_px % 2) {
+      throw io::InputError("--video-size: must be even (H.264), not " + std::to_string(args->video_px));
     }
     const planner::Scenario scenario = io::readScenarioFile(args->scenario);
     if (scenario.dim() != 2) throw io::InputError(args->scenario + ": Figure 4 is a 2D scenario");
@@ -164,17 +170,27 @@ Action addFigure4Command(CLI::App& app) {
     const std::string frames_dir = video ? "" : (dir / "frames").string();
     const double end = std::max(render::motionEndTime(tracks), 1.0);
     int n = 0;
+    const std::vector<double> times = render::frameTimes(end, args->fps);
+    FrameProgress progress(static_cast<long>(times.size()), video ? video_path : frames_dir);
+    long done = 0;
+    // writeMotion polls this before each frame: the frames done so far.
+    auto poll = [&] {
+      progress.update(done++);
+      return stopRequested();
+    };
     try {
       n = render::writeMotion(
-          render::frameTimes(end, args->fps),
+          times,
           [&](double t) {
             return render::renderMotionFrame(renderer, scenario, tracks, t, {args->video_px, args->video_px});
           },
-          video_path, frames_dir, {.fps = args->fps}, stopRequested);
+          video_path, frames_dir, {.fps = args->fps}, poll);
     } catch (const std::exception&) {
-      // A Ctrl-C reaches ffmpeg too, which then refuses frames: that is the stop.
+      // A SIGTERM sent to the whole process group ends ffmpeg too, which
+      // then refuses frames: that is the stop.
       if (!stopRequested()) throw;
     }
+    if (!stopRequested()) progress.finish(n);
     if (stopRequested()) {
       const std::string motion = video ? ", not figure4.mp4" : " and " + std::to_string(n) + " motion frames";
       return reportStop("figure4", "wrote the plans, reports and figure" + motion);

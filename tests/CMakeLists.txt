@@ -44,7 +44,7 @@ stplan_test(test_checker
   SOURCES planner/checker_test.cpp
   LIBS stplan_planner stplan_io)
 stplan_test(test_io
-  SOURCES io/scenario_reader_test.cpp io/plan_io_test.cpp
+  SOURCES io/scenario_reader_test.cpp io/plan_io_test.cpp io/files_test.cpp
   LIBS stplan_planner stplan_io)
 stplan_test(test_cli
   SOURCES cli/cli_test.cpp
@@ -72,6 +72,7 @@ stplan_test(test_hardening
   LIBS stplan_planner stplan_io)
 stplan_test(test_hardening_cli
   SOURCES hardening/determinism_cli_test.cpp hardening/stress_signal_test.cpp hardening/command_signal_test.cpp
+          hardening/limits_cli_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_hardening_cli stplan)
 

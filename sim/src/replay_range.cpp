@@ -22,7 +22,8 @@ std::string meters(double v) {
 [[noreturn]] void refuse(const std::string& field, double reach) {
   throw std::invalid_argument(field + ": reaches " + meters(reach) +
                               " m from the workspace centre; the Box2D replay holds positions up to " +
-                              meters(kMaxReplayReach) + " m from it (float precision within 1 cm)");
+                              std::to_string(static_cast<long>(kMaxReplayReach)) +
+                              " m from it (float precision within 1 cm)");
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The readers' documented limits (io::Limits, README "Limits"): each is
+// The readers' documented limits (io::Limits, docs/limits.md): each is
 // accepted exactly at the limit and refused one past it, with one line that
 // names the field and the limit, before anything big is built from it.
 #include <gtest/gtest.h>
@@ -103,16 +103,22 @@ TEST(Limits, NestingDepth) {
   expectRefused([] { parseScenario(std::string(100000, '[')); }, "scenario: nested deeper than 32 levels");
 }
 
-TEST(Limits, Obstacles) {
-  EXPECT_EQ(parseScenario(scenario2d(obstacles(Limits::kMaxObstacles))).obstacles.size(), Limits::kMaxObstacles);
-  expectRefused([] { parseScenario(scenario2d(obstacles(Limits::kMaxObstacles + 1))); },
-                "obstacles: must have at most 10000 entries, has 10001");
+// Obstacles, motion pieces and trajectory rows have no count limit of their
+// own: the file size and value limits bound memory, and whatever fits in
+// them loads. A city block map of 20,000 boxes (2 MB) is an ordinary input.
+TEST(Limits, ObstaclesAreBoundedByTheValueLimitOnly) {
+  EXPECT_EQ(parseScenario(scenario2d(obstacles(20000))).obstacles.size(), 20000u);
+  // Past the value limit it is that limit, counted before parsing, that refuses.
+  std::string many = "[";
+  const std::string tiny = R"({"shape":{"type":"box","center":[0,15],"half_extents":[1,1]}})";
+  const std::size_t n = Limits::kMaxValues / 9 + 1;  // a box takes 9 values
+  many.reserve(n * (tiny.size() + 1));
+  for (std::size_t i = 0; i < n; ++i) many += (i ? "," : "") + tiny;
+  expectRefused([&] { parseScenario(scenario2d(many + "]")); }, "scenario: more than 6000000 JSON values");
 }
 
-TEST(Limits, PiecesPerObstacle) {
-  EXPECT_EQ(parseScenario(scenario2d(pieces(Limits::kMaxPieces))).obstacles[0].motion.size(), Limits::kMaxPieces);
-  expectRefused([] { parseScenario(scenario2d(pieces(Limits::kMaxPieces + 1))); },
-                "obstacles[0].motion: must have at most 1000 entries, has 1001");
+TEST(Limits, PiecesAreBoundedByTheValueLimitOnly) {
+  EXPECT_EQ(parseScenario(scenario2d(pieces(100000))).obstacles[0].motion.size(), 100000u);
 }
 
 TEST(Limits, VerticesPerPolygonAndPolytope) {
@@ -125,10 +131,10 @@ TEST(Limits, VerticesPerPolygonAndPolytope) {
                 "obstacles[0].shape.vertices: must have at most 256 entries, has 257");
 }
 
-TEST(Limits, TrajectoryRows) {
-  EXPECT_EQ(parsePlan(planWithRows(Limits::kMaxRows), 2).trajectory.size(), Limits::kMaxRows);
-  expectRefused([] { parsePlan(planWithRows(Limits::kMaxRows + 1), 2); },
-                "trajectory: must have at most 1000000 entries, has 1000001");
+TEST(Limits, TrajectoryRowsAreBoundedByTheValueLimitOnly) {
+  // 1.2 million rows of 4 values each: within the value limit, so they load.
+  EXPECT_EQ(parsePlan(planWithRows(1200000), 2).trajectory.size(), 1200000u);
+  expectRefused([] { parsePlan(planWithRows(Limits::kMaxValues / 4 + 1), 2); }, "plan: more than 6000000 JSON values");
 }
 
 }  // namespace

@@ -66,3 +66,33 @@ TEST(Files, AtomicWriteLeavesNoTemporaryFile) {
 
 }  // namespace
 }  // namespace stplan::io
+
+namespace stplan::io {
+namespace {
+
+std::string planError(const std::string& text) {
+  try {
+    parsePlan(text, 2);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(PlanIo, ScenarioOrReportWhereThePlanBelongs) {
+  EXPECT_EQ(planError(R"({"format": "stplan-scenario/1", "workspace": {"min": [0, 0], "max": [1, 1]}})"),
+            "format: this is a scenario file (\"stplan-scenario/1\"), not a plan; the scenario comes first, then "
+            "the plan (stplan check SCENARIO PLAN)");
+  EXPECT_NE(planError(R"({"format": "stplan-validation/1"})").find("this is a validation report"), std::string::npos);
+}
+
+TEST(PlanIo, DuplicateKeys) {
+  EXPECT_EQ(planError(R"({"format": "stplan-plan/1", "status": "solved", "status": "failed", "trajectory": []})"),
+            "status: duplicate key (named twice in one object)");
+  EXPECT_EQ(planError(R"({"format": "stplan-plan/1", "status": "failed", "trajectory": [],
+                          "stats": {"x": [1, {"a": 1, "a": 2}]}})"),
+            "stats.x[1].a: duplicate key (named twice in one object)");
+}
+
+}  // namespace
+}  // namespace stplan::io

@@ -135,3 +135,29 @@ TEST(ScenarioReader, DefaultIdsAndRoundTrip) {
 
 }  // namespace
 }  // namespace stplan::io
+
+namespace stplan::io {
+namespace {
+
+// A key named twice in one object is refused with its path; nlohmann::json
+// alone would keep the last value silently.
+TEST(ScenarioReader, DuplicateKeys) {
+  EXPECT_EQ(errorOf(with(R"({"start": [5, 0], "goal": [0, 2], "vmax": 1, "vmax": 2})")),
+            "robot.vmax: duplicate key (named twice in one object)");
+  EXPECT_EQ(errorOf(with(kRobot, "[" + kBox + R"(, {"shape": {"type": "box", "center": [1, 1], "center": [2, 2],
+                                              "half_extents": [0.5, 0.5]}}])")),
+            "obstacles[1].shape.center: duplicate key (named twice in one object)");
+  EXPECT_EQ(errorOf(with(kRobot, "[]", R"(, "name": "a", "name": "b")")), "name: duplicate key (named twice in one object)");
+  // The same key in two objects is no duplicate.
+  EXPECT_EQ(errorOf(with(kRobot, "[" + kBox + "," + kBox + "]")), "(accepted)");
+}
+
+// Swapped arguments: a plan where the scenario belongs is named as a plan.
+TEST(ScenarioReader, APlanIsNamedAsAPlan) {
+  EXPECT_EQ(errorOf(R"({"format": "stplan-plan/1", "status": "solved", "trajectory": [[0, 0, 0]]})"),
+            "format: this is a plan file (\"stplan-plan/1\"), not a scenario; the scenario comes first, then the "
+            "plan (stplan check SCENARIO PLAN)");
+}
+
+}  // namespace
+}  // namespace stplan::io

@@ -1,7 +1,15 @@
 // End-to-end runs of `stplan render`.
 #include <gtest/gtest.h>
 
+#include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
+#include <thread>
+#include <vector>
 
 #include "stplan/render/png.h"
 #include "stplan/render/video.h"
@@ -117,6 +125,95 @@ TEST(RenderCli, FramesAndVideo) {
   const RunResult odd = runStplan(f.args() + " --video " + (f.dir / "w.mp4").string() + " --size 97");
   EXPECT_EQ(odd.status, 1);
   EXPECT_NE(odd.output.find("--size: must be even for --video"), std::string::npos) << odd.output;
+}
+
+/// Starts `stplan args` in a process group of its own with stdout and
+/// stderr into `out`, or, with `tty_master`, stderr on a new terminal whose
+/// master side is returned there.
+pid_t startStplan(const std::vector<std::string>& args, const fs::path& out, int* tty_master = nullptr) {
+  std::vector<char*> argv{const_cast<char*>(STPLAN_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  int master = -1, slave = -1;
+  if (tty_master && ::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);  // like a job started from a shell
+    if (tty_master) {
+      ::dup2(slave, STDERR_FILENO);
+      if (!std::freopen("/dev/null", "w", stdout)) ::_exit(126);
+    } else if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(out.c_str(), "a", stderr)) {
+      ::_exit(126);
+    }
+    ::execv(STPLAN_BINARY, argv.data());
+    ::_exit(127);
+  }
+  if (tty_master) {
+    ::close(slave);
+    *tty_master = master;
+  }
+  return pid;
+}
+
+int exitStatus(int raw) { return WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw); }
+
+// Ctrl-C at a terminal signals the whole foreground process group. The
+// video is cut off cleanly: exit 130, one line, no temporary file, and no
+// error of ffmpeg's (it runs in a group of its own and just sees its input end).
+TEST(RenderCli, SigintDuringVideoStopsCleanly) {
+  if (render::findProgram("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  const Files f("render_cli_sigint");
+  const fs::path out = f.dir / "out", log = f.dir / "log.txt";
+  fs::create_directories(out);
+  const pid_t pid = startStplan({"render", f.scenario.string(), f.plan.string(), "--video", (out / "v.mp4").string(),
+                                 "--fps", "240", "--end", "600", "--size", "64"},
+                                log);
+  ASSERT_GT(pid, 0);
+  auto tmp_exists = [&] {
+    for (const auto& e : fs::directory_iterator(out)) {
+      if (e.path().filename().string().rfind("v.mp4.tmp.", 0) == 0) return true;
+    }
+    return false;
+  };
+  int raw = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!tmp_exists() && std::chrono::steady_clock::now() < deadline && ::waitpid(pid, &raw, WNOHANG) == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(tmp_exists()) << io::readFile(log.string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // well into the frames
+  ::kill(-pid, SIGINT);
+  ::waitpid(pid, &raw, 0);
+  const std::string text = io::readFile(log.string());
+  EXPECT_EQ(exitStatus(raw), 130) << "(negative: killed by the signal) " << text;
+  EXPECT_NE(text.find("stplan render: stopped by signal 2; "), std::string::npos) << text;
+  EXPECT_NE(text.find("frames done, no video written"), std::string::npos) << text;
+  EXPECT_EQ(text.find('\n'), text.size() - 1) << "one line only (no ffmpeg error): " << text;
+  EXPECT_EQ(countFiles(out), 0u) << "no video and no temporary file";
+}
+
+// On a terminal, --frames and --video draw a progress bar on stderr; in a
+// pipe (a log) they do not.
+TEST(RenderCli, ProgressBarOnATerminalOnly) {
+  const Files f("render_cli_progress");
+  int master = -1;
+  const pid_t pid = startStplan({"render", f.scenario.string(), f.plan.string(), "--frames",
+                                 (f.dir / "frames").string(), "--fps", "5", "--size", "32"},
+                                {}, &master);
+  ASSERT_GT(pid, 0);
+  std::string tty;
+  char buf[4096];
+  ssize_t n;
+  while ((n = ::read(master, buf, sizeof buf)) > 0) tty.append(buf, static_cast<std::size_t>(n));
+  ::close(master);
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  EXPECT_EQ(exitStatus(raw), 0) << tty;
+  EXPECT_NE(tty.find("\r[##############################] 51/51 frames of " + (f.dir / "frames").string()),
+            std::string::npos) << tty;
+  const RunResult piped = runStplan(f.args() + " --frames " + (f.dir / "frames2").string() + " --fps 5 --size 32");
+  EXPECT_EQ(piped.status, 0);
+  EXPECT_EQ(piped.output.find("frames of"), std::string::npos) << piped.output;
 }
 
 }  // namespace

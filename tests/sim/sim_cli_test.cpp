@@ -121,9 +121,58 @@ TEST_F(SimCli, ValidateRefusesBadInputWithoutOutput) {
   EXPECT_FALSE(std::filesystem::exists(dir / "j.xml"));
 }
 
-TEST_F(SimCli, ValidateUnsolvedPlanIsInvalid) {
+TEST_F(SimCli, ValidateUnsolvedPlanIsNoPlan) {
   writeText(dir / "none.json", R"({"format": "stplan-plan/1", "status": "infeasible", "trajectory": []})");
-  EXPECT_EQ(runStplan("validate " + p("s.json") + " " + p("none.json")).status, 3);
+  EXPECT_EQ(runStplan("validate " + p("s.json") + " " + p("none.json")).status, 2);
+}
+
+// A plan 5 mm from a box: no collision for the exact checker, a contact
+// with the replay's 1 cm skin. The replay says so, and which margin avoids it.
+TEST_F(SimCli, AContactWithinTheSkinIsExplained) {
+  writeText(dir / "near.json", R"({"format": "stplan-scenario/1", "name": "near",
+    "workspace": {"min": [0, 0], "max": [10, 10]}, "robot": {"start": [0, 6.005], "goal": [10, 6.005], "vmax": 1},
+    "obstacles": [{"id": "S", "shape": {"type": "box", "center": [5, 5], "half_extents": [1, 1]}}]})");
+  writeText(dir / "graze.json", R"({"format": "stplan-plan/1", "status": "solved",
+    "trajectory": [[0, 0, 6.005], [10, 10, 6.005]]})");
+  EXPECT_EQ(runStplan("check " + p("near.json") + " " + p("graze.json")).status, 0);
+  const RunResult r = runStplan("validate " + p("near.json") + " " + p("graze.json"));
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("within the skin: the exact check finds no collision (min clearance 0.005"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("A robot.safety_margin of 0.02 m or more"), std::string::npos) << r.output;
+  // A real collision gets no such note.
+  const RunResult hit = runStplan("validate " + p("s.json") + " " + p("through.json"));
+  EXPECT_EQ(hit.status, 3);
+  EXPECT_EQ(hit.output.find("within the skin"), std::string::npos) << hit.output;
+}
+
+// Coordinates Box2D's floats cannot hold (1e39 is past FLT_MAX and aborted
+// Box2D; at 1e20 the replay's verdict was noise) are refused with one line,
+// by validate and by run, and nothing is written.
+TEST_F(SimCli, PositionsTheFloatReplayCannotHoldAreRefused) {
+  for (const std::string& w : {"1e39", "1e300", "1e20", "2e4"}) {
+    writeText(dir / "far.json", R"({"format": "stplan-scenario/1", "name": "far",
+      "workspace": {"min": [0, 0], "max": [)" + w + ", " + w + R"(]}, "robot": {"start": [1, 1], "goal": [5, 1], "vmax": 1},
+      "obstacles": [{"shape": {"type": "box", "center": [3, 3], "half_extents": [1, 1]}}]})");
+    ASSERT_EQ(runStplan("plan " + p("far.json") + " -o " + p("far.plan.json")).status, 0) << w;
+    const RunResult v = runStplan("validate " + p("far.json") + " " + p("far.plan.json") + " -o " + p("r.json"));
+    EXPECT_EQ(v.status, 1) << w << ": " << v.output;
+    EXPECT_NE(v.output.find("far.json: workspace: reaches "), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("the Box2D replay holds positions up to 10000 m from it"), std::string::npos) << v.output;
+    EXPECT_EQ(v.output.find('\n'), v.output.size() - 1) << v.output;
+    const RunResult r = runStplan("run " + p("far.json") + " -o " + p("out"));
+    EXPECT_EQ(r.status, 1) << w << ": " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  }
+  // An obstacle that travels out of range, in a small workspace.
+  writeText(dir / "away.json", R"({"format": "stplan-scenario/1", "workspace": {"min": [0, 0], "max": [10, 10]},
+    "robot": {"start": [1, 1], "goal": [5, 1], "vmax": 1},
+    "obstacles": [{"shape": {"type": "box", "center": [3, 3], "half_extents": [1, 1]},
+                   "motion": [{"duration": 1, "velocity": [1e6, 0]}]}]})");
+  const RunResult away = runStplan("run " + p("away.json"));
+  EXPECT_EQ(away.status, 1) << away.output;
+  EXPECT_NE(away.output.find("away.json: obstacles[0]: reaches 1e+06 m"), std::string::npos) << away.output;
 }
 
 TEST_F(SimCli, RunPlansChecksAndReplaysEachScenario) {
@@ -139,7 +188,7 @@ TEST_F(SimCli, RunPlansChecksAndReplaysEachScenario) {
   EXPECT_TRUE(wellFormedXml(io::readFile(p("j.xml"))));
 
   const RunResult mixed = runStplan("run " + p("s.json") + " " + p("blocked.json") + " --junit " + p("j2.xml"));
-  EXPECT_EQ(mixed.status, 3) << mixed.output;
+  EXPECT_EQ(mixed.status, 2) << mixed.output;  // one scenario without a plan, none colliding
   const std::string junit = io::readFile(p("j2.xml"));
   EXPECT_TRUE(wellFormedXml(junit)) << junit;
   EXPECT_NE(junit.find("tests=\"2\" failures=\"1\""), std::string::npos) << junit;

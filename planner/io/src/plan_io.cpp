@@ -104,7 +104,7 @@ std::string planToJson(const Plan& plan) {
 Plan parsePlan(const std::string& text, int dim) {
   const json doc = internal::parseJson(text, "plan");
   const Node root(doc, "");
-  if (!doc.is_object()) root.fail("must be an object, the stplan-plan/1 document");
+  if (!doc.is_object()) root.fail("must be an object");
   internal::expectFormat(root, kPlanFormat);
   Plan plan;
   if (root.has("scenario")) plan.scenario = root.at("scenario").string();

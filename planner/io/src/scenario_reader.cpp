@@ -92,7 +92,7 @@ Scenario parseScenario(const std::string& text) {
   const Node root(doc, "");
   // The format first: a plan given where the scenario belongs (swapped
   // arguments) is named as such, not as a list of unknown keys.
-  if (!doc.is_object()) root.fail("must be an object, the stplan-scenario/1 document");
+  if (!doc.is_object()) root.expectObject({});  // "must be an object, not ..."
   internal::expectFormat(root, kScenarioFormat);
   root.expectObject({"format", "name", "description", "workspace", "horizon", "robot",
                      "objective", "obstacles"});
