@@ -10,7 +10,10 @@ add_executable(stplan
   cmd_figure4.cpp
   cmd_stress.cpp
   cmd_stress_merge.cpp
-  stop_signals.cpp  # SIGINT/SIGTERM as an orderly stop (figure4, run, stress)
+  stop_signals.cpp  # SIGINT/SIGTERM as an orderly stop (figure4, run, render, stress)
+  option_checks.cpp  # one message style for every option value
+  plan_inputs.cpp
+  frame_progress.cpp
 )
 target_link_libraries(stplan PRIVATE
   stplan_planner stplan_io stplan_fields stplan_sim stplan_render stplan_stress CLI11::CLI11)

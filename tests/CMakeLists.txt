@@ -40,7 +40,7 @@ stplan_test(test_planner
   SOURCES planner/planner_test.cpp planner/golden_test.cpp
   LIBS stplan_planner stplan_fields stplan_io)
 stplan_test(test_io
-  SOURCES io/scenario_reader_test.cpp io/plan_io_test.cpp
+  SOURCES io/scenario_reader_test.cpp io/plan_io_test.cpp io/files_test.cpp
   LIBS stplan_planner stplan_io)
 stplan_test(test_cli
   SOURCES cli/cli_test.cpp
@@ -68,6 +68,7 @@ stplan_test(test_hardening
   LIBS stplan_planner stplan_fields stplan_io)
 stplan_test(test_hardening_cli
   SOURCES hardening/determinism_cli_test.cpp hardening/stress_signal_test.cpp hardening/command_signal_test.cpp
+          hardening/limits_cli_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_hardening_cli stplan)
 
@@ -105,3 +106,10 @@ stplan_test(test_stress_cli
   SOURCES stress/stress_cli_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_stress_cli stplan)
+
+# docs/: the JSON Schemas against every scenario and every written file
+# (python3-jsonschema), the links of README.md and docs/.
+stplan_test(test_docs
+  SOURCES docs/docs_test.cpp
+  LIBS stplan_planner stplan_io)
+add_dependencies(test_docs stplan)
