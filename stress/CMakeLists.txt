@@ -8,6 +8,10 @@ add_library(stplan_stress
   src/failure_files.cpp
   src/summary.cpp
   src/runner.cpp
+  src/completion.cpp
+  src/atomic_file.cpp
+  src/results_reader.cpp
+  src/merge_inputs.cpp
   src/merge.cpp
   src/progress.cpp
   src/chart_page.cpp

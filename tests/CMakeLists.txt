@@ -106,6 +106,6 @@ stplan_test(test_stress
   SOURCES stress/stress_summary_test.cpp
   LIBS stplan_stress stplan_planner stplan_io)
 stplan_test(test_stress_cli
-  SOURCES stress/stress_cli_test.cpp
+  SOURCES stress/stress_cli_test.cpp stress/stress_merge_test.cpp
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_stress_cli stplan)

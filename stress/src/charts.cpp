@@ -144,25 +144,6 @@ void stackedBarChart(ChartPage& page, const render::Box& box, const std::string&
   f.legend(parts);
 }
 
-Histogram histogram(const std::vector<double>& values, int bins, double cap) {
-  Histogram h;
-  if (values.empty()) return h;
-  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  const double lo = *lo_it, hi = cap > lo ? std::min(*hi_it, cap) : *hi_it;  // a cap below every value: none
-  h.lo = lo;
-  const int n = hi > lo ? std::max(1, bins) : 1;
-  h.bin_width = hi > lo ? (hi - lo) / n : std::max(1e-6, std::abs(lo) * 0.1);
-  h.counts.assign(n, 0);
-  for (double v : values) {
-    if (v > hi) {
-      ++h.above;
-      continue;
-    }
-    ++h.counts[std::clamp(static_cast<int>((v - h.lo) / h.bin_width), 0, n - 1)];
-  }
-  return h;
-}
-
 void histogramChart(ChartPage& page, const render::Box& box, const std::string& title, const std::string& x_label,
                     const Histogram& h, render::Rgba color, const std::vector<Marker>& markers) {
   const long peak = h.counts.empty() ? 1 : std::max(1L, *std::max_element(h.counts.begin(), h.counts.end()));

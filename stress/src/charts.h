@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "chart_page.h"
+#include "stplan/stress/summary.h"
 
 namespace stplan::stress::internal {
 
@@ -63,17 +64,6 @@ struct StackedBar {
 void stackedBarChart(ChartPage& page, const render::Box& box, const std::string& title, const AxisSpec& y,
                      const std::string& x_label, const std::vector<std::pair<std::string, render::Rgba>>& parts,
                      const std::vector<StackedBar>& bars);
-
-struct Histogram {
-  double lo = 0, bin_width = 1;
-  std::vector<long> counts;
-  long above = 0;  ///< values beyond the last bin (a long tail cut off)
-};
-
-/// `bins` equal bins from min to max of `values` (one bin when they are
-/// equal); with `cap`, from min to cap, the rest counted in `above`.
-Histogram histogram(const std::vector<double>& values, int bins,
-                    double cap = std::numeric_limits<double>::infinity());
 
 /// A vertical line marking a value, e.g. the safety margin.
 struct Marker {

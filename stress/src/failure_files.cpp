@@ -27,9 +27,12 @@ std::string commandScript(const StressOptions& options, const ScenarioResult& r)
     << ", replay " << toString(r.replay) << ")\n";
   if (!r.problem.empty()) s << "# " << oneLine(r.problem) << "\n";
   if (!r.reason.empty()) s << "# planner: " << oneLine(r.reason) << "\n";
+  // Run from anywhere, and still right once stress-merge has copied the
+  // folder: the case is rerun into rerun/ next to this script.
   s << "#\n"
-    << "# The whole pipeline again (generate, plan, exact check, Box2D replay):\n"
-    << reproduceStressCommand(options, r.index, "repro-seed-" + std::to_string(r.seed)) << "\n"
+    << "# The whole pipeline again (generate, plan, exact check, Box2D replay), into rerun/ here:\n"
+    << "cd \"$(dirname \"$0\")\" || exit 1\n"
+    << reproduceStressCommand(options, r.index, "rerun") << "\n"
     << "#\n"
     << "# Or step by step in this folder (the generator writes this scenario.json again):\n"
     << "#   " << generateCommand(options, r.index, "scenario.json") << "\n"

@@ -1,13 +1,22 @@
+// stress-merge (merge.h): the inputs checked first (merge_inputs.h), then
+// one pass over every results.jsonl side by side, smallest index first,
+// into the merged results.jsonl, the summary and the report's rows.
 #include "stplan/stress/merge.h"
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <set>
+#include <functional>
+#include <queue>
 #include <sstream>
 
+#include "atomic_file.h"
+#include "merge_inputs.h"
+#include "results_reader.h"
 #include "stplan/io/io.h"
+#include "stplan/stress/completion.h"
+#include "stplan/stress/report.h"
 
 namespace stplan::stress {
 
@@ -15,50 +24,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Input {
-  std::string dir;
-  RunInfo info;
-  std::vector<int> shards;
-  int shard_count = 1;
-  std::vector<ScenarioResult> results;
-};
-
-Input readInput(const std::string& dir) {
-  Input in;
-  in.dir = dir;
-  const fs::path summary = fs::path(dir) / "summary.json", results = fs::path(dir) / "results.jsonl";
-  std::error_code ec;
-  if (!fs::is_regular_file(summary, ec)) {
-    throw io::InputError(dir + ": no summary.json (not the output folder of stplan stress?)");
+/// Every input's results file stays open for the pass: ask for enough
+/// descriptors (the soft limit is often 1024; the hard one much higher).
+void needOpenFiles(std::size_t files) {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0) return;
+  const rlim_t want = static_cast<rlim_t>(files) + 64;
+  if (limit.rlim_cur >= want) return;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < want) {
+    throw io::InputError("DIR: " + std::to_string(files) + " folders need " + std::to_string(want) +
+                         " open files, the limit is " + std::to_string(limit.rlim_max) +
+                         "; merge them in groups (--allow-partial) and merge the groups");
   }
-  in.info = parseRunInfo(io::readFile(summary.string()), summary.string());
-  std::tie(in.shards, in.shard_count) = parseShardSet(in.info.shard, summary.string() + ": shard");
-  std::ifstream lines(results);
-  if (!lines) throw io::InputError(results.string() + ": cannot be read");
-  std::string line;
-  for (long number = 1; std::getline(lines, line); ++number) {
-    if (line.empty()) continue;
-    in.results.push_back(parseResultLine(line, results.string() + ":" + std::to_string(number)));
-    const long k = in.results.back().index;
-    if (k >= in.info.options.count ||
-        !std::binary_search(in.shards.begin(), in.shards.end(), static_cast<int>(k % in.shard_count))) {
-      throw io::InputError(results.string() + ":" + std::to_string(number) + ": index " + std::to_string(k) +
-                           " is not a scenario of shard " + in.info.shard);
-    }
-  }
-  return in;
-}
-
-std::string shardSetLabel(const std::set<int>& shards, int count) {
-  if (static_cast<int>(shards.size()) == count) return "0/1";  // every shard: the whole run
-  std::string out;
-  for (int s : shards) {
-    if (!out.empty()) out += ',';
-    out += std::to_string(s);
-  }
-  out += '/';
-  out += std::to_string(count);
-  return out;
+  limit.rlim_cur = want;
+  ::setrlimit(RLIMIT_NOFILE, &limit);
 }
 
 }  // namespace
@@ -88,64 +67,73 @@ std::pair<std::vector<int>, int> parseShardSet(const std::string& label, const s
   return {shards, count};
 }
 
-RunOutcome mergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir, bool render_png) {
-  if (dirs.empty()) throw io::InputError("DIR: give at least one stress output folder");
+RunOutcome mergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir, const MergeOptions& options) {
   std::error_code ec;
   for (const std::string& d : dirs) {
     if (fs::exists(out_dir, ec) && fs::equivalent(d, out_dir, ec)) {
       throw io::InputError("-o: " + out_dir + " is one of the inputs; merge into a new folder");
     }
   }
-  std::vector<Input> inputs;
-  for (const std::string& d : dirs) inputs.push_back(readInput(d));
-
-  const Input& first = inputs.front();
-  std::set<int> shards;
-  std::map<long, std::string> owner;  // scenario index -> folder, to name a double
-  RunOutcome out;
-  out.info.options = first.info.options;
-  for (const Input& in : inputs) {
-    const std::string diff = firstDifference(first.info.options, in.info.options);
-    if (!diff.empty()) {
-      throw io::InputError(in.dir + "/summary.json: options." + diff + " differs from " + first.dir +
-                           " (not shards of the same run)");
-    }
-    if (in.shard_count != first.shard_count) {
-      throw io::InputError(in.dir + "/summary.json: shard " + in.info.shard + " is not a shard of /" +
-                           std::to_string(first.shard_count) + " like " + first.dir);
-    }
-    for (int s : in.shards) {
-      if (!shards.insert(s).second) {
-        throw io::InputError(in.dir + ": shard " + std::to_string(s) + "/" + std::to_string(in.shard_count) +
-                             " is given twice");
-      }
-    }
-    for (const ScenarioResult& r : in.results) {
-      if (!owner.emplace(r.index, in.dir).second) {
-        throw io::InputError(in.dir + ": scenario " + std::to_string(r.index) + " is also in " + owner[r.index]);
-      }
-      out.results.push_back(r);
-    }
-    out.info.expected += in.info.expected;
-    out.info.interrupted = out.info.interrupted || in.info.interrupted;
-    out.info.wall_seconds = std::max(out.info.wall_seconds, in.info.wall_seconds);
+  const internal::MergePlan plan = internal::planMerge(dirs, options.allow_partial);
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec)) {
+    throw io::InputError("-o: " + out_dir + " exists and is not a folder");
   }
-  out.info.shard = shardSetLabel(shards, first.shard_count);
-  std::sort(out.results.begin(), out.results.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
-  out.summary = summarize(out.results);
+  fs::create_directories(out_dir, ec);
+  if (ec) throw io::InputError("-o: cannot create " + out_dir + ": " + ec.message());
 
+  needOpenFiles(plan.inputs.size());
+  std::vector<internal::ResultsReader> readers;
+  readers.reserve(plan.inputs.size());
+  for (const internal::MergeInput& in : plan.inputs) readers.emplace_back(in);
+  std::vector<ScenarioResult> head(readers.size());
+  using Next = std::pair<long, std::size_t>;  // index of an input's next line, input
+  std::priority_queue<Next, std::vector<Next>, std::greater<>> order;
+  for (std::size_t i = 0; i < readers.size(); ++i) {
+    if (readers[i].next(head[i])) order.push({head[i].index, i});
+  }
+
+  // The old outputs stay until every line has been read and written.
+  internal::AtomicFile results((fs::path(out_dir) / "results.jsonl").string());
+  SummaryBuilder summary(clearanceReach(plan.info.options));
+  FailureRows rows;
+  std::vector<std::pair<std::uint64_t, std::size_t>> listed;  // seed, input: failures/ to copy
+  std::vector<long> lines(readers.size(), 0);
+  std::string line;
+  while (!order.empty()) {
+    const std::size_t i = order.top().second;
+    order.pop();
+    const ScenarioResult& r = head[i];
+    line = resultToJsonLine(r);
+    line += '\n';
+    results.write(line);
+    summary.add(r);
+    rows.add(r);
+    if (r.failure() != FailureKind::kNone) listed.emplace_back(r.seed, i);
+    ++lines[i];
+    if (readers[i].next(head[i])) order.push({head[i].index, i});
+  }
+  for (std::size_t i = 0; i < readers.size(); ++i) {
+    if (lines[i] != plan.inputs[i].results) {
+      throw io::InputError(readers[i].path() + ": " + std::to_string(lines[i]) + " results, " + kCompletionFile +
+                           " recorded " + std::to_string(plan.inputs[i].results));
+    }
+  }
+
+  RunOutcome out;
+  out.info = plan.info;
+  out.summary = summary.finish();
   prepareOutputDir(out_dir);
-  std::ostringstream lines;
-  for (const ScenarioResult& r : out.results) lines << resultToJsonLine(r) << '\n';
-  io::writeFileAtomic((fs::path(out_dir) / "results.jsonl").string(), lines.str());
-  for (const ScenarioResult& r : out.results) {
-    if (r.failure() == FailureKind::kNone) continue;
-    const fs::path from = fs::path(owner[r.index]) / failureFolder(r);
+  results.commit();
+  for (const auto& [seed, i] : listed) {
+    ScenarioResult r;
+    r.seed = seed;
+    const fs::path from = fs::path(plan.inputs[i].dir) / failureFolder(r);
     if (!fs::is_directory(from, ec)) continue;  // listed, but its folder was removed: the line still tells
     fs::copy(from, fs::path(out_dir) / failureFolder(r), fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
     if (ec) throw io::InputError("-o: cannot copy " + from.string() + ": " + ec.message());
   }
-  writeRunOutputs(out_dir, out.info, out.summary, out.results, render_png);
+  writeRunOutputs(out_dir, out.info, out.summary, rows.rows(), options.render_png);
+  markComplete(out_dir, out.info.shard, out.summary.done);
   return out;
 }
 

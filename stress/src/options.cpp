@@ -54,6 +54,15 @@ std::string fieldArgs(const planner::FieldOptions& f) {
 
 std::string formatNumber(double v) { return number(v); }
 
+std::string shellQuote(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                             "0123456789_./:=+,@%-") == std::string::npos;
+  if (plain) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 planner::FieldOptions defaultStressField() {
   planner::FieldOptions f;
   f.safety_margin = 0.02;
@@ -192,7 +201,9 @@ std::string runCommand(const StressOptions& o, const std::string& out_dir) {
   std::ostringstream s;
   s << "stplan stress --count " << o.count << " --seed " << o.seed << " --obstacles " << obstacleListLabel(o.obstacles)
     << fieldArgs(o.field) << " --time-limit " << number(o.time_limit_s) << " --node-limit " << o.node_limit
-    << " --dt " << number(o.dt) << " -o " << out_dir;
+    << " --dt " << number(o.dt);
+  if (o.shard.count > 1) s << " --shard " << shardLabel(o.shard);
+  s << " -o " << shellQuote(out_dir);
   return s.str();
 }
 
@@ -201,7 +212,7 @@ std::string reproduceStressCommand(const StressOptions& o, long index, const std
   std::ostringstream s;
   s << "stplan stress --count 1 --seed " << f.seed << " --obstacles " << f.obstacles << fieldArgs(f)
     << " --time-limit " << number(o.time_limit_s) << " --node-limit " << o.node_limit << " --dt " << number(o.dt)
-    << " --jobs 1 -o " << out_dir;
+    << " --jobs 1 -o " << shellQuote(out_dir);
   return s.str();
 }
 
@@ -209,7 +220,7 @@ std::string generateCommand(const StressOptions& o, long index, const std::strin
   const planner::FieldOptions f = fieldFor(o, index);
   std::ostringstream s;
   s << "stplan generate --seed " << f.seed << " --obstacles " << f.obstacles << fieldArgs(f) << " -o "
-    << scenario_file;
+    << shellQuote(scenario_file);
   return s.str();
 }
 

@@ -8,9 +8,6 @@ namespace stplan::stress {
 
 namespace {
 
-// Longer lists stay in results.jsonl and failures/; the page stays light.
-constexpr long kMaxFailureRows = 1000;
-
 const char* kCss = R"(
 body { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; margin: 24px auto; max-width: 1240px;
        color: #1e1e1e; background: #fff; line-height: 1.4; }
@@ -48,7 +45,7 @@ void percentileRows(std::ostringstream& h, const std::string& name, const Percen
   h << "</tr>\n";
 }
 
-void failureTable(std::ostringstream& h, const Summary& s, const std::vector<ScenarioResult>& results) {
+void failureTable(std::ostringstream& h, const Summary& s, const std::vector<ScenarioResult>& rows) {
   h << "<h2 id=\"failures\">Failures (" << s.listed << ")</h2>\n";
   if (s.listed == 0) {
     h << "<p>None: every plan passed both checkers, and the planner never hit a limit.</p>\n";
@@ -56,14 +53,16 @@ void failureTable(std::ostringstream& h, const Summary& s, const std::vector<Sce
   }
   h << "<p class=\"muted\">Each folder holds scenario.json, plan.json, check.json (exact checker), "
        "replay.json (Box2D) and command.sh, which reruns the case. <i>no_plan</i>: the planner hit its time or "
-       "node limit (not a safety failure; it does not fail the run).</p>\n"
-    << "<table><tr><th>index</th><th>seed</th><th>obstacles</th><th class=\"text\">kind</th><th "
+       "node limit (not a safety failure; it does not fail the run).</p>\n";
+  if (static_cast<long>(rows.size()) < s.listed) {
+    // Longer lists stay in results.jsonl and failures/; the page stays light.
+    h << "<p class=\"muted\">" << rows.size() << " of " << s.listed << " shown: the " << s.fatal
+      << " that fail the run first, then planner limits; results.jsonl lists all (\"failure\" is not null).</p>\n";
+  }
+  h << "<table><tr><th>index</th><th>seed</th><th>obstacles</th><th class=\"text\">kind</th><th "
        "class=\"text\">plan</th><th class=\"text\">exact</th><th class=\"text\">replay</th><th>exact clearance, "
        "m</th><th class=\"text\">first problem</th><th class=\"text\">files</th></tr>\n";
-  long shown = 0;
-  for (const ScenarioResult& r : results) {
-    if (r.failure() == FailureKind::kNone) continue;
-    if (++shown > kMaxFailureRows) break;
+  for (const ScenarioResult& r : rows) {
     const std::string folder = failureFolder(r);
     const std::string problem = !r.problem.empty() ? r.problem : r.reason;
     h << "<tr" << (r.fatal() ? " class=\"fatal\"" : "") << "><td>" << r.index << "</td><td>" << r.seed
@@ -76,13 +75,21 @@ void failureTable(std::ostringstream& h, const Summary& s, const std::vector<Sce
       << "/plan.json\">plan</a></td></tr>\n";
   }
   h << "</table>\n";
-  if (s.listed > kMaxFailureRows) {
-    h << "<p class=\"muted\">First " << kMaxFailureRows << " of " << s.listed
-      << " shown; results.jsonl lists all (\"failure\" is not null).</p>\n";
-  }
 }
 
 }  // namespace
+
+void FailureRows::add(const ScenarioResult& r) {
+  if (r.failure() == FailureKind::kNone) return;
+  std::vector<ScenarioResult>& list = r.fatal() ? fatal_ : limits_;
+  if (list.size() < kReportFailureRows) list.push_back(r);
+}
+
+std::vector<ScenarioResult> FailureRows::rows() const {
+  std::vector<ScenarioResult> out = fatal_;
+  for (std::size_t i = 0; i < limits_.size() && out.size() < kReportFailureRows; ++i) out.push_back(limits_[i]);
+  return out;
+}
 
 std::string htmlEscape(const std::string& text) {
   std::string out;
@@ -99,8 +106,8 @@ std::string htmlEscape(const std::string& text) {
   return out;
 }
 
-std::string reportHtml(const RunInfo& info, const Summary& s, const std::vector<ScenarioResult>& results,
-                       bool with_png) {
+std::string reportHtml(const RunInfo& info, const Summary& s, const std::vector<ScenarioResult>& failure_rows,
+                       bool with_png, const std::string& out_dir) {
   const StressOptions& o = info.options;
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -111,7 +118,7 @@ std::string reportHtml(const RunInfo& info, const Summary& s, const std::vector<
   h << s.done << " of " << info.expected << " scenarios finished (shard " << htmlEscape(info.shard) << "), "
     << percent(s.success_rate) << " solved, " << s.collisions << " collisions, " << s.disagreements
     << " disagreements between the exact checker and the Box2D replay.</p>\n";
-  h << "<p class=\"muted\">The whole run again:</p>\n<pre>" << htmlEscape(runCommand(o, "out/stress")) << "</pre>\n";
+  h << "<p class=\"muted\">This run again:</p>\n<pre>" << htmlEscape(runCommand(o, out_dir)) << "</pre>\n";
   if (with_png) {
     h << "<h2>Charts</h2>\n<img src=\"summary.png\" width=\"" << kSummaryWidth << "\" alt=\"planning time vs "
       << "obstacle count, success rate, optimality gap and minimum clearance histograms\">\n";
@@ -147,7 +154,7 @@ std::string reportHtml(const RunInfo& info, const Summary& s, const std::vector<
   percentileRows(h, "replay min clearance, m", s.replay_min_clearance, 1, 4);
   percentileRows(h, "cells expanded", s.nodes_expanded, 1, 0);
   h << "</table>\n";
-  failureTable(h, s, results);
+  failureTable(h, s, failure_rows);
   h << "<h2>Options</h2>\n<table>\n";
   row(h, "seeds", std::to_string(o.seed) + " .. " + std::to_string(o.seed + static_cast<std::uint64_t>(o.count) - 1));
   row(h, "obstacles (cycled per seed)", htmlEscape(obstacleListLabel(o.obstacles)));

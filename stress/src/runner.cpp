@@ -15,6 +15,7 @@
 #include "stplan/io/io.h"
 #include "stplan/render/png.h"
 #include "stplan/render/renderer.h"
+#include "stplan/stress/completion.h"
 #include "stplan/stress/pipeline.h"
 #include "stplan/stress/report.h"
 
@@ -45,6 +46,9 @@ void prepareOutputDir(const std::string& dir) {
   if (fs::exists(d, ec) && !fs::is_directory(d, ec)) {
     throw io::InputError("-o: " + dir + " exists and is not a folder");
   }
+  // The marker goes first: from here on the folder reads as unfinished.
+  fs::remove(d / kCompletionFile, ec);
+  if (ec) throw io::InputError("-o: cannot remove " + (d / kCompletionFile).string() + ": " + ec.message());
   for (const char* name : {"results.jsonl", "summary.json", "summary.png", "report.html"}) fs::remove(d / name, ec);
   // Only the previous run's failures/ goes; a stale case would read as a new finding.
   fs::remove_all(d / "failures", ec);
@@ -53,7 +57,7 @@ void prepareOutputDir(const std::string& dir) {
 }
 
 void writeRunOutputs(const std::string& dir, const RunInfo& info, const Summary& summary,
-                     const std::vector<ScenarioResult>& results, bool render_png) {
+                     const std::vector<ScenarioResult>& failure_rows, bool render_png) {
   const fs::path d(dir);
   io::writeFileAtomic((d / "summary.json").string(), summaryToJson(info, summary));
   bool png = false;
@@ -62,13 +66,13 @@ void writeRunOutputs(const std::string& dir, const RunInfo& info, const Summary&
     // gets it, and a report without the picture.
     try {
       render::Renderer renderer;
-      render::writePng((d / "summary.png").string(), summaryImage(renderer, info, summary, results));
+      render::writePng((d / "summary.png").string(), summaryImage(renderer, info, summary));
       png = true;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "stplan stress: warning: summary.png not written: %s\n", e.what());
     }
   }
-  io::writeFileAtomic((d / "report.html").string(), reportHtml(info, summary, results, png));
+  io::writeFileAtomic((d / "report.html").string(), reportHtml(info, summary, failure_rows, png, dir));
 }
 
 RunOutcome runStress(const StressOptions& options, const std::string& out_dir, const RunnerOptions& runner) {
@@ -123,8 +127,9 @@ RunOutcome runStress(const StressOptions& options, const std::string& out_dir, c
   // The writer: lines go out in scenario order, each as soon as it and all
   // before it are finished, so results.jsonl is the same for any --jobs and
   // a reader (or an interruption) always sees a clean prefix.
-  RunOutcome out;
-  long fatal = 0;
+  SummaryBuilder summary(clearanceReach(options));
+  FailureRows failure_rows;
+  long done = 0, fatal = 0;
   std::size_t written = 0;
   bool workers_done = false;
   while (!workers_done) {
@@ -144,25 +149,28 @@ RunOutcome runStress(const StressOptions& options, const std::string& out_dir, c
     for (ScenarioResult& r : ready) {
       lines << resultToJsonLine(r) << '\n';
       lines.flush();
+      ++done;
       fatal += r.fatal();
-      out.results.push_back(std::move(r));
+      summary.add(r);
+      failure_rows.add(r);
     }
-    if (runner.progress) {
-      runner.progress(static_cast<long>(out.results.size()), static_cast<long>(n), fatal, workers_done);
-    }
+    if (runner.progress) runner.progress(done, static_cast<long>(n), fatal, workers_done);
   }
   for (std::thread& t : threads) t.join();
   if (board.error) std::rethrow_exception(board.error);
   if (!lines) throw io::InputError("-o: writing " + results_path.string() + " failed");
   lines.close();
 
+  RunOutcome out;
   out.info.options = options;
   out.info.shard = shardLabel(options.shard);
   out.info.expected = static_cast<long>(n);
-  out.info.interrupted = out.results.size() < n;
-  out.summary = summarize(out.results);
+  out.info.interrupted = done < static_cast<long>(n);
+  out.summary = summary.finish();
   out.info.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  writeRunOutputs(out_dir, out.info, out.summary, out.results, runner.render_png);
+  writeRunOutputs(out_dir, out.info, out.summary, failure_rows.rows(), runner.render_png);
+  // An interrupted shard is not complete: a merge must not take it for one.
+  if (!out.info.interrupted) markComplete(out_dir, out.info.shard, done);
   return out;
 }
 

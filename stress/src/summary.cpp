@@ -68,65 +68,99 @@ Percentiles percentiles(std::vector<double> values) {
   return p;
 }
 
-Summary summarize(const std::vector<ScenarioResult>& unordered) {
+Histogram histogram(const std::vector<double>& values, int bins, double cap) {
+  Histogram h;
+  if (values.empty()) return h;
+  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  const double lo = *lo_it, hi = cap > lo ? std::min(*hi_it, cap) : *hi_it;  // a cap below every value: none
+  h.lo = lo;
+  const int n = hi > lo ? std::max(1, bins) : 1;
+  h.bin_width = hi > lo ? (hi - lo) / n : std::max(1e-6, std::abs(lo) * 0.1);
+  h.counts.assign(n, 0);
+  for (double v : values) {
+    if (v > hi) {
+      ++h.above;
+      continue;
+    }
+    ++h.counts[std::clamp(static_cast<int>((v - h.lo) / h.bin_width), 0, n - 1)];
+  }
+  return h;
+}
+
+SummaryBuilder::SummaryBuilder(double clearance_reach_m) : clearance_reach_m_(clearance_reach_m) {}
+
+void SummaryBuilder::add(const ScenarioResult& r) {
+  Summary& s = s_;
+  ++s.done;
+  s.solved += r.status == "solved";
+  s.infeasible += r.status == "infeasible";
+  s.failed += r.status == "failed";
+  const bool exact_hit = r.exact == Verdict::kCollision, replay_hit = r.replay == Verdict::kCollision;
+  s.exact_collisions += exact_hit;
+  s.replay_collisions += replay_hit;
+  s.collisions += exact_hit || replay_hit;
+  if (r.disagree()) {
+    ++s.disagreements;
+    s.disagreements_in_band += r.in_band;
+  }
+  s.invalid += r.exact == Verdict::kInvalid || r.replay == Verdict::kInvalid;
+  s.errors += r.exact == Verdict::kError || r.replay == Verdict::kError;
+  s.fatal += r.fatal();
+  s.listed += r.failure() != FailureKind::kNone;
+  if (r.gap) gap_.push_back(*r.gap);
+  if (r.exact_min_clearance) exact_clearance_.push_back(*r.exact_min_clearance);
+  if (r.replay_min_clearance) replay_clearance_.push_back(*r.replay_min_clearance);
+  nodes_.push_back(r.nodes_expanded);
+  plan_s_.push_back(r.plan_seconds);
+  scenario_s_.push_back(r.plan_seconds + r.check_seconds + r.replay_seconds);
+  Group& g = groups_[r.obstacles];
+  g.figures.obstacles = r.obstacles;
+  ++g.figures.count;
+  g.figures.solved += r.status == "solved";
+  g.figures.infeasible += r.status == "infeasible";
+  g.figures.failed += r.status == "failed";
+  g.figures.fatal += r.fatal();
+  g.plan_seconds.push_back(r.plan_seconds);
+}
+
+Summary SummaryBuilder::finish() {
+  Summary s = s_;
+  if (s.done > 0) s.success_rate = static_cast<double>(s.solved) / static_cast<double>(s.done);
+  std::vector<double> gaps;
+  // A plan at the bound comes out a rounding error below it (-1e-16): zero.
+  for (double g : gap_) gaps.push_back(std::max(0.0, g));
+  s.gap_histogram = histogram(gaps, 20);
+  s.gap = percentiles(std::move(gap_));
+  if (!exact_clearance_.empty()) {
+    // Most plans pass at the safety margin and a few far from everything:
+    // the tail beyond the 90th percentile is counted, not drawn.
+    std::vector<double> sorted = exact_clearance_;
+    std::sort(sorted.begin(), sorted.end());
+    const double p90 = sorted[static_cast<std::size_t>(0.9 * static_cast<double>(sorted.size() - 1))];
+    s.clearance_histogram = histogram(exact_clearance_, 24, std::max(p90, clearance_reach_m_));
+  }
+  s.exact_min_clearance = percentiles(std::move(exact_clearance_));
+  s.replay_min_clearance = percentiles(std::move(replay_clearance_));
+  s.nodes_expanded = percentiles(std::move(nodes_));
+  s.plan_seconds = percentiles(std::move(plan_s_));
+  s.scenario_seconds = percentiles(std::move(scenario_s_));
+  for (auto& [n, g] : groups_) {
+    g.figures.success_rate = static_cast<double>(g.figures.solved) / static_cast<double>(g.figures.count);
+    g.figures.plan_seconds = percentiles(std::move(g.plan_seconds));
+    s.by_obstacles.push_back(g.figures);
+  }
+  return s;
+}
+
+Summary summarize(const std::vector<ScenarioResult>& unordered, double clearance_reach_m) {
   // Scenario order: sums (means) then do not depend on which thread or
   // shard finished first.
   std::vector<const ScenarioResult*> results;
   for (const ScenarioResult& r : unordered) results.push_back(&r);
   std::sort(results.begin(), results.end(), [](auto* a, auto* b) { return a->index < b->index; });
-
-  Summary s;
-  std::vector<double> gap, exact_clear, replay_clear, nodes, plan_s, scenario_s;
-  std::map<int, std::vector<const ScenarioResult*>> groups;
-  for (const ScenarioResult* r : results) {
-    ++s.done;
-    s.solved += r->status == "solved";
-    s.infeasible += r->status == "infeasible";
-    s.failed += r->status == "failed";
-    const bool exact_hit = r->exact == Verdict::kCollision, replay_hit = r->replay == Verdict::kCollision;
-    s.exact_collisions += exact_hit;
-    s.replay_collisions += replay_hit;
-    s.collisions += exact_hit || replay_hit;
-    if (r->disagree()) {
-      ++s.disagreements;
-      s.disagreements_in_band += r->in_band;
-    }
-    s.invalid += r->exact == Verdict::kInvalid || r->replay == Verdict::kInvalid;
-    s.errors += r->exact == Verdict::kError || r->replay == Verdict::kError;
-    s.fatal += r->fatal();
-    s.listed += r->failure() != FailureKind::kNone;
-    if (r->gap) gap.push_back(*r->gap);
-    if (r->exact_min_clearance) exact_clear.push_back(*r->exact_min_clearance);
-    if (r->replay_min_clearance) replay_clear.push_back(*r->replay_min_clearance);
-    nodes.push_back(r->nodes_expanded);
-    plan_s.push_back(r->plan_seconds);
-    scenario_s.push_back(r->plan_seconds + r->check_seconds + r->replay_seconds);
-    groups[r->obstacles].push_back(r);
-  }
-  if (s.done > 0) s.success_rate = static_cast<double>(s.solved) / static_cast<double>(s.done);
-  s.gap = percentiles(gap);
-  s.exact_min_clearance = percentiles(exact_clear);
-  s.replay_min_clearance = percentiles(replay_clear);
-  s.nodes_expanded = percentiles(nodes);
-  s.plan_seconds = percentiles(plan_s);
-  s.scenario_seconds = percentiles(scenario_s);
-  for (const auto& [n, members] : groups) {
-    ObstacleGroup g;
-    g.obstacles = n;
-    std::vector<double> times;
-    for (const ScenarioResult* r : members) {
-      ++g.count;
-      g.solved += r->status == "solved";
-      g.infeasible += r->status == "infeasible";
-      g.failed += r->status == "failed";
-      g.fatal += r->fatal();
-      times.push_back(r->plan_seconds);
-    }
-    g.success_rate = static_cast<double>(g.solved) / static_cast<double>(g.count);
-    g.plan_seconds = percentiles(times);
-    s.by_obstacles.push_back(g);
-  }
-  return s;
+  SummaryBuilder builder(clearance_reach_m);
+  for (const ScenarioResult* r : results) builder.add(*r);
+  return builder.finish();
 }
 
 std::string summaryText(const RunInfo& info, const Summary& s) {

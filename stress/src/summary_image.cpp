@@ -66,45 +66,35 @@ void outcomeChart(ChartPage& page, const render::Box& box, const Summary& s) {
                             {{"solved", kGreen}, {"infeasible", kGrey}, {"failed (limit)", kOrange}}, bars);
 }
 
-void gapChart(ChartPage& page, const render::Box& box, const std::vector<ScenarioResult>& results) {
+void gapChart(ChartPage& page, const render::Box& box, const Summary& s) {
   const std::string title = "Optimality gap of solved plans";
-  std::vector<double> gaps;
-  for (const ScenarioResult& r : results) {
-    // A plan at the bound comes out a rounding error below it (-1e-16): zero.
-    if (r.gap) gaps.push_back(100.0 * std::max(0.0, *r.gap));
-  }
-  if (gaps.empty()) return internal::emptyChart(page, box, title, "no solved min-time plan");
-  internal::histogramChart(page, box, title, "(arrival - lower bound) / arrival, %", internal::histogram(gaps, 20),
-                           kPurple);
+  if (s.gap_histogram.counts.empty()) return internal::emptyChart(page, box, title, "no solved min-time plan");
+  Histogram percent = s.gap_histogram;
+  percent.lo *= 100;
+  percent.bin_width *= 100;
+  internal::histogramChart(page, box, title, "(arrival - lower bound) / arrival, %", percent, kPurple);
 }
 
-void clearanceChart(ChartPage& page, const render::Box& box, const RunInfo& info,
-                    const std::vector<ScenarioResult>& results) {
+void clearanceChart(ChartPage& page, const render::Box& box, const RunInfo& info, const Summary& s) {
   const std::string title = "Minimum clearance of solved plans (exact checker)";
-  std::vector<double> clearances;
-  for (const ScenarioResult& r : results) {
-    if (r.exact_min_clearance) clearances.push_back(*r.exact_min_clearance);
+  if (s.clearance_histogram.counts.empty()) {
+    return internal::emptyChart(page, box, title, "no solved plan near an obstacle");
   }
-  if (clearances.empty()) return internal::emptyChart(page, box, title, "no solved plan near an obstacle");
   std::vector<internal::Marker> markers{{sim::kPolygonSkin, "Box2D skin", kRed}};
   if (info.options.field.safety_margin > 0) {
     markers.push_back({info.options.field.safety_margin, "safety margin", kGreen});
   }
-  // Most plans pass at the safety margin and a few far from everything: the
-  // tail beyond the 90th percentile is counted, not drawn, so the bins near
-  // the margin and the skin stay readable.
-  std::vector<double> sorted = clearances;
-  std::sort(sorted.begin(), sorted.end());
-  const double p90 = sorted[static_cast<std::size_t>(0.9 * static_cast<double>(sorted.size() - 1))];
-  const double cap = std::max(p90, 4 * std::max(info.options.field.safety_margin, sim::kPolygonSkin));
-  internal::histogramChart(page, box, title, "clearance, m", internal::histogram(clearances, 24, cap), kBlue,
-                           markers);
+  internal::histogramChart(page, box, title, "clearance, m", s.clearance_histogram, kBlue, markers);
 }
 
 }  // namespace
 
-render::Image summaryImage(render::Renderer& renderer, const RunInfo& info, const Summary& s,
-                           const std::vector<ScenarioResult>& results) {
+double clearanceReach(const StressOptions& options) {
+  // The bins near the margin and the skin stay readable.
+  return 4 * std::max(options.field.safety_margin, sim::kPolygonSkin);
+}
+
+render::Image summaryImage(render::Renderer& renderer, const RunInfo& info, const Summary& s) {
   ChartPage page(kSummaryWidth, kSummaryHeight);
   const StressOptions& o = info.options;
   std::string head = "stplan stress: " + std::to_string(s.done) + " of " + std::to_string(info.expected) +
@@ -119,8 +109,8 @@ render::Image summaryImage(render::Renderer& renderer, const RunInfo& info, cons
   const int w = kSummaryWidth / 2, h = (kSummaryHeight - kHeader) / 2;
   timeChart(page, {0, kHeader, w, h}, s);
   outcomeChart(page, {w, kHeader, w, h}, s);
-  gapChart(page, {0, kHeader + h, w, h}, results);
-  clearanceChart(page, {w, kHeader + h, w, h}, info, results);
+  gapChart(page, {0, kHeader + h, w, h}, s);
+  clearanceChart(page, {w, kHeader + h, w, h}, info, s);
   return page.render(renderer);
 }
 

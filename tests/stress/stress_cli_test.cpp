@@ -130,9 +130,14 @@ TEST_F(StressCli, ShardsMergedEqualTheSingleRun) {
   EXPECT_EQ(withoutSeconds(summaryOf(dir / "all")), withoutSeconds(summaryOf(dir / "merged")));
   EXPECT_EQ(summaryOf(dir / "merged")["shard"], "0/1");
 
-  // Two of three shards: a partial merge says so.
-  const RunResult part = runStplan("stress-merge " + (dir / "s2").string() + " " + (dir / "s0").string() + " -o " +
-                                   (dir / "part").string() + " --no-png");
+  // Two of three shards: refused, naming the missing one, unless asked for.
+  const std::string two = "stress-merge " + (dir / "s2").string() + " " + (dir / "s0").string() + " -o " +
+                          (dir / "part").string() + " --no-png";
+  const RunResult refused = runStplan(two);
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find("missing shard 1/3"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(dir / "part" / "summary.json"));
+  const RunResult part = runStplan(two + " --allow-partial");
   ASSERT_EQ(part.status, 0) << part.output;
   EXPECT_EQ(summaryOf(dir / "part")["shard"], "0,2/3");
   EXPECT_EQ(summaryOf(dir / "part")["expected"], 8);
@@ -167,7 +172,37 @@ TEST_F(StressCli, GrazingPlansAreListedWithTheirFilesAndFailTheRun) {
     }
   }
   EXPECT_EQ(listed, s["failures_listed"].get<int>());
-  EXPECT_NE(readAll(dir / "report.html").find("failures/seed-"), std::string::npos);
+  const std::string report = readAll(dir / "report.html");
+  EXPECT_NE(report.find("failures/seed-"), std::string::npos);
+  // "This run again" writes where this run wrote.
+  EXPECT_NE(report.find(" -o " + dir.string() + "</pre>"), std::string::npos) << report;
+}
+
+TEST_F(StressCli, CommandShRerunsTheCaseNextToItselfFromAnyFolder) {
+  const RunResult r = runStplan("stress --count 6 --seed 500 --obstacles 6 --safety-margin 0 --no-png -o " +
+                                (dir / "run").string());
+  ASSERT_EQ(r.status, 3) << r.output;
+  const json line = [&] {
+    for (const json& l : resultLines(dir / "run")) {
+      if (l["failure"] == "disagreement") return l;
+    }
+    return json();
+  }();
+  ASSERT_FALSE(line.is_null()) << "no disagreement among 6 grazing plans";
+  const fs::path folder = dir / "run" / ("failures/seed-" + std::to_string(line["seed"].get<long>()));
+  // As the merge leaves it: the folder copied elsewhere, run from a third folder.
+  fs::copy(folder, dir / "copied", fs::copy_options::recursive);
+  fs::create_directories(dir / "elsewhere");
+  const std::string bin = fs::path(STPLAN_BINARY).parent_path().string();
+  const int status = std::system(("cd " + (dir / "elsewhere").string() + " && PATH=" + bin + ":$PATH sh " +
+                                  (dir / "copied" / "command.sh").string() + " >/dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  const auto again = resultLines(dir / "copied" / "rerun");
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0]["seed"], line["seed"]);
+  EXPECT_EQ(again[0]["exact"], line["exact"]);
+  EXPECT_EQ(again[0]["replay"], line["replay"]);
+  EXPECT_TRUE(fs::is_empty(dir / "elsewhere"));
 }
 
 /// Starts `stplan stress` as a child, waits for some finished lines, sends
@@ -202,6 +237,7 @@ void expectValidPartialSummary(const fs::path& dir) {
   EXPECT_EQ(s["solved"].get<long>() + s["infeasible"].get<long>() + s["failed"].get<long>(), s["done"].get<long>());
   for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_LT(lines[i - 1]["index"], lines[i]["index"]);
   EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_FALSE(fs::exists(dir / "complete.json")) << "an interrupted run is no complete shard";
 }
 
 TEST_F(StressCli, SigintKeepsFinishedLinesAndAValidSummary) {
@@ -210,6 +246,9 @@ TEST_F(StressCli, SigintKeepsFinishedLinesAndAValidSummary) {
 }
 
 TEST_F(StressCli, SigtermKeepsFinishedLinesAndAValidSummary) {
+  // Into the folder of a finished run (a requeued Slurm task): its marker goes first.
+  ASSERT_EQ(runStplan("stress --count 2 --obstacles 3 --no-png -o " + dir.string()).status, 0);
+  ASSERT_TRUE(fs::exists(dir / "complete.json"));
   EXPECT_EQ(interrupt(dir, SIGTERM), 143);
   expectValidPartialSummary(dir);
 }

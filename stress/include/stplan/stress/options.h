@@ -70,7 +70,11 @@ planner::FieldOptions fieldFor(const StressOptions& options, long index);
 /// regenerate a field bit for bit).
 std::string formatNumber(double value);
 
-/// The stress command of the whole run (every shard), e.g. for a report.
+/// `word` as one shell word: as it is when plain, else in single quotes.
+std::string shellQuote(const std::string& word);
+
+/// The stress command of the run (with --shard for one shard of several)
+/// writing into `out_dir`, e.g. for its report.
 std::string runCommand(const StressOptions& options, const std::string& out_dir);
 
 /// Shell commands that reproduce scenario `index`: the whole pipeline as a

@@ -8,6 +8,7 @@
 //   summary.png     charts (report.h)
 //   report.html     the charts, tables and the failure list, readable offline
 //   failures/seed-<seed>/  scenario.json, plan.json, check.json, replay.json, command.sh
+//   complete.json   written last, when every scenario of the shard finished (completion.h)
 #pragma once
 
 #include <atomic>
@@ -39,7 +40,6 @@ struct RunnerOptions {
 struct RunOutcome {
   RunInfo info;
   Summary summary;
-  std::vector<ScenarioResult> results;  ///< as written, index order
 };
 
 /// Runs the shard of `options` into `out_dir` (created; earlier outputs of a
@@ -48,11 +48,12 @@ struct RunOutcome {
 /// io::InputError for bad options or an output folder that cannot be used.
 RunOutcome runStress(const StressOptions& options, const std::string& out_dir, const RunnerOptions& runner = {});
 
-/// Removes a previous run's outputs from `dir` (the files above) and
-/// creates `dir` and `dir`/failures.
+/// Removes a previous run's outputs from `dir` (the files above, the
+/// completion marker first) and creates `dir` and `dir`/failures.
 void prepareOutputDir(const std::string& dir);
-/// Writes summary.json, then summary.png (when `render_png`) and report.html.
+/// Writes summary.json, then summary.png (when `render_png`) and report.html
+/// with `failure_rows` (FailureRows) in its table.
 void writeRunOutputs(const std::string& dir, const RunInfo& info, const Summary& summary,
-                     const std::vector<ScenarioResult>& results, bool render_png = true);
+                     const std::vector<ScenarioResult>& failure_rows, bool render_png = true);
 
 }  // namespace stplan::stress

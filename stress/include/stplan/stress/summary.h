@@ -4,6 +4,8 @@
 // figures are only under keys ending in "_seconds".
 #pragma once
 
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,18 @@ struct Percentiles {
 
 /// `values` need not be sorted.
 Percentiles percentiles(std::vector<double> values);
+
+/// Counts of a sample in equal bins, for summary.png's histograms.
+struct Histogram {
+  double lo = 0, bin_width = 1;
+  std::vector<long> counts;
+  long above = 0;  ///< values beyond the last bin (a long tail cut off)
+};
+
+/// `bins` equal bins from min to max of `values` (one bin when they are
+/// equal); with `cap`, from min to cap, the rest counted in `above`.
+Histogram histogram(const std::vector<double>& values, int bins,
+                    double cap = std::numeric_limits<double>::infinity());
 
 /// The figures of the scenarios with one obstacle count.
 struct ObstacleGroup {
@@ -51,12 +65,40 @@ struct Summary {
   Percentiles plan_seconds;       ///< wall-clock, every finished scenario
   Percentiles scenario_seconds;   ///< wall-clock, plan + check + replay
   std::vector<ObstacleGroup> by_obstacles;  ///< ascending obstacle count
+  // summary.png's histograms (not in summary.json): the picture needs the
+  // summary alone, whatever the number of results.
+  Histogram gap_histogram;        ///< optimality gap (fraction, < 0 as 0), 20 bins
+  Histogram clearance_histogram;  ///< exact min clearance, m, 24 bins up to the 90th percentile or further
 
   /// No plan collides and the checkers agree (exit 0).
   bool passed() const { return fatal == 0; }
 };
 
-Summary summarize(const std::vector<ScenarioResult>& results);
+/// The summary of results added one at a time, in scenario order: means
+/// are summed in that order, so a merge of shards gives a single run's bits.
+/// Percentiles are exact: it keeps seven doubles per result (56 bytes), not
+/// the results.
+class SummaryBuilder {
+ public:
+  /// `clearance_reach_m`: the clearance histogram reaches at least this far
+  /// (summary.png marks the safety margin and Box2D's skin in it).
+  explicit SummaryBuilder(double clearance_reach_m = 0);
+  void add(const ScenarioResult& result);
+  Summary finish();
+
+ private:
+  struct Group {
+    ObstacleGroup figures;
+    std::vector<double> plan_seconds;
+  };
+  double clearance_reach_m_;
+  Summary s_;
+  std::vector<double> gap_, exact_clearance_, replay_clearance_, nodes_, plan_s_, scenario_s_;
+  std::map<int, Group> groups_;
+};
+
+/// SummaryBuilder over `results` in any order.
+Summary summarize(const std::vector<ScenarioResult>& results, double clearance_reach_m = 0);
 
 /// What the run was, beside its results.
 struct RunInfo {
