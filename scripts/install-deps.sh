@@ -13,6 +13,8 @@ packages=(
   ffmpeg
 )
 
+bash "$(dirname "$0")/slurm/install-deps.sh"  # slurm-wlm, munge, jq: the Slurm test
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

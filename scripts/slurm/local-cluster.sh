@@ -42,7 +42,7 @@ up() {
   done
   mkdir -p "$dir"
   dir=$(cd "$dir" && pwd)
-  mkdir -p "$dir"/{munge,state,spool,log,run}
+  mkdir -p "$dir"/{munge,state,spool/localhost,log,run}
   chmod 700 "$dir/munge"
   # munged refuses a key or socket folder that others may write to.
   mungekey --create --keyfile="$dir/munge/munge.key" --force

@@ -47,9 +47,10 @@ echo "slurm up in $((SECONDS - start)) s ($(nproc) CPUs)"
 
 # The whole run: 200 fields, bounded by nodes rather than wall-clock so that
 # every run of it gives the same results.
-opts=(--count 200 --seed 7100 --obstacles 3..8 --speed-ratio 2 --node-limit 20000 --time-limit 120 --no-png)
+opts=(--count 200 --seed 7100 --obstacles 3..12 --speed-ratio 2 --pieces 2 --shapes box,polygon
+  --node-limit 20000 --time-limit 120 --no-png)
 mkdir -p "$tmp/logs"
-timeout 600 "$STPLAN" stress "${opts[@]}" -o "$tmp/local" >"$tmp/logs/local.out" 2>&1 &
+timeout 400 "$STPLAN" stress "${opts[@]}" -o "$tmp/local" >"$tmp/logs/local.out" 2>&1 &
 local_pid=$!
 
 # Waits (at most $1 s) until none of the jobs $2 is pending, running or requeued.
@@ -61,7 +62,11 @@ wait_jobs() {
   done
 }
 # The state and exit code of one job (or array task "ID_i").
-job_state() { scontrol show job -o "$1" | grep -o 'JobState=[A-Z_]* .*ExitCode=[0-9:]*' | sed 's/ .*ExitCode=/ /'; }
+job_state() {
+  local record
+  record=$(scontrol show job -o "$1")
+  echo "$(grep -o '\bJobState=[A-Z_]*' <<<"$record" | cut -d= -f2) $(grep -o '\bExitCode=[0-9:]*' <<<"$record" | cut -d= -f2)"
+}
 # A JSON file without the values under keys ending in "_seconds".
 strip_seconds() { jq -S 'walk(if type == "object" then with_entries(select(.key | endswith("_seconds") | not)) else . end)' "$1"; }
 
@@ -71,7 +76,7 @@ array=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --output="$tmp/logs/stre
 merge=$(sbatch --parsable --dependency=afterany:"$array" --output="$tmp/logs/merge.out" \
   "$repo/scripts/slurm/merge.sbatch" "$tmp/run")
 echo "submitted array $array and merge $merge"
-wait_jobs 480 "$array,$merge"
+wait_jobs 420 "$array,$merge"
 wait "$local_pid" || fail "local run: exit $? ($(tail -n 3 "$tmp/logs/local.out"))"
 echo "array and merge done in $((SECONDS - start)) s"
 
@@ -99,28 +104,30 @@ check_merged() {
   for f in summary.png report.html complete.json; do [ -f "$tmp/run/all/$f" ] || fail "$1: no $f in the merge"; done
 }
 check_merged "first merge"
-echo "shards ran once each; merge equals the local run"
+echo "shards ran once each; merge equals the local run ($((SECONDS - start)) s)"
 
 # Slurm reruns a task after a node failure: task 2 again, into its folder.
 scontrol requeue "${array}_2"
-wait_jobs 240 "${array}_2"
+# Slurm holds a requeued job for two minutes; no node needs to recover here.
+scontrol update JobId="${array}_2" StartTime=now
+wait_jobs 120 "${array}_2"
 [ "$(grep -c "ArrayJobId=$array ArrayTaskId=2 " "$cluster/log/jobcomp.txt")" -ge 2 ] || fail "task 2 was not requeued"
 grep -q "restart 1" "$tmp/logs/stress-2.out" || fail "task 2: no second run in its log"
 rm -rf "$tmp/run/all"
 merge2=$(sbatch --parsable --output="$tmp/logs/merge2.out" "$repo/scripts/slurm/merge.sbatch" "$tmp/run")
-wait_jobs 240 "$merge2"
+wait_jobs 120 "$merge2"
 [ "$(job_state "$merge2")" = "COMPLETED 0:0" ] || fail "merge after the requeue: $(job_state "$merge2")"
 check_merged "merge after the requeue"
-echo "a requeued shard merges to the same result"
+echo "a requeued shard merges to the same result ($((SECONDS - start)) s)"
 
 # A missing shard fails the merge job and is named.
 rm -rf "$tmp/run/shard-1" "$tmp/run/all"
 merge3=$(sbatch --parsable --output="$tmp/logs/merge3.out" "$repo/scripts/slurm/merge.sbatch" "$tmp/run")
-wait_jobs 240 "$merge3"
+wait_jobs 120 "$merge3"
 [ "$(job_state "$merge3")" = "FAILED 1:0" ] || fail "merge without shard 1: $(job_state "$merge3")"
 grep -q "missing shard 1/4" "$tmp/logs/merge3.out" || fail "merge without shard 1: $(cat "$tmp/logs/merge3.out")"
 [ ! -e "$tmp/run/all/summary.json" ] || fail "merge without shard 1 wrote a summary"
-echo "a missing shard fails the merge job"
+echo "a missing shard fails the merge job ($((SECONDS - start)) s)"
 
 passed=1
 echo "PASSED in $((SECONDS - start)) s"
