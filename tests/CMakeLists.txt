@@ -103,7 +103,8 @@ add_dependencies(test_exact stplan)
 
 # stress/: random-field stress runs, shards, merge and report (issue 8).
 stplan_test(test_stress
-  SOURCES stress/stress_summary_test.cpp
+  SOURCES stress/stress_summary_test.cpp stress/stress_report_test.cpp stress/stress_streaming_merge_test.cpp
+          stress/synthetic_shards.cpp
   LIBS stplan_stress stplan_planner stplan_io)
 stplan_test(test_stress_cli
   SOURCES stress/stress_cli_test.cpp stress/stress_merge_test.cpp
