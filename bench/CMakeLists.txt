@@ -10,3 +10,11 @@ target_link_libraries(replay_bench PRIVATE stplan_sim stplan_planner)
 # Rendering: an 800 x 800 frame of 50 obstacles through OSMesa (issue 5).
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE stplan_render stplan_planner)
+
+# stress-merge at scale: 1,000 made-up shard folders, 1,000,000 results,
+# merged by the stplan executable (wall time, peak RSS).
+add_executable(merge_bench merge_bench.cpp ${PROJECT_SOURCE_DIR}/tests/stress/synthetic_shards.cpp)
+target_include_directories(merge_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/stress)
+target_link_libraries(merge_bench PRIVATE stplan_stress stplan_io)
+target_compile_definitions(merge_bench PRIVATE STPLAN_BINARY="$<TARGET_FILE:stplan>")
+add_dependencies(merge_bench stplan)

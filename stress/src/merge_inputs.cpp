@@ -107,8 +107,7 @@ MergePlan planMerge(const std::vector<std::string>& dirs, bool allow_partial) {
   }
   const MergeInput& first = complete.front();
   std::error_code ec;
-  for (std::size_t i = 0; i < complete.size(); ++i) {
-    const MergeInput& in = complete[i];
+  for (const MergeInput& in : complete) {
     const std::string diff = firstDifference(first.info.options, in.info.options);
     if (!diff.empty()) {
       throw io::InputError(in.dir + "/summary.json: options." + diff + " differs from " + first.dir +
@@ -118,8 +117,14 @@ MergePlan planMerge(const std::vector<std::string>& dirs, bool allow_partial) {
       throw io::InputError(in.dir + "/summary.json: shard " + in.info.shard + " is not a shard of /" +
                            std::to_string(first.shard_count) + " like " + first.dir);
     }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (fs::equivalent(complete[j].dir, in.dir, ec)) throw io::InputError(in.dir + ": shard " + in.info.shard + " is given twice");
+  }
+  // One folder named twice (a typo in a list, a glob and a name): by its
+  // real path, one lookup per folder (pairs of 1,000 folders are half a million).
+  std::map<std::string, std::string> real;
+  for (const MergeInput& in : complete) {
+    const fs::path path = fs::canonical(in.dir, ec);
+    if (!real.emplace(ec ? in.dir : path.string(), in.dir).second) {
+      throw io::InputError(in.dir + ": shard " + in.info.shard + " is given twice");
     }
   }
 

@@ -97,29 +97,30 @@ std::string resultToJsonLine(const ScenarioResult& r) {
 }
 
 ScenarioResult parseResultLine(const std::string& line, const std::string& where) {
-  json j;
+  // Unordered: a key is found by a tree lookup, not a scan (a merge reads a million lines).
+  nlohmann::json j;
   try {
-    j = json::parse(line);
+    j = nlohmann::json::parse(line);
   } catch (const json::parse_error& e) {
     throw io::InputError(where + ": not a JSON line (" + std::string(e.what()) + ")");
   }
   if (!j.is_object()) throw io::InputError(where + ": expected a JSON object");
-  auto field = [&](const char* key) -> const json& {
+  auto field = [&](const char* key) -> const nlohmann::json& {
     if (!j.contains(key)) throw io::InputError(where + ": " + key + ": missing");
     return j.at(key);
   };
   auto number = [&](const char* key) -> double {
-    const json& v = field(key);
+    const nlohmann::json& v = field(key);
     if (!v.is_number()) throw io::InputError(where + ": " + key + ": expected a number");
     return v.get<double>();
   };
   auto integer = [&](const char* key) -> long long {
-    const json& v = field(key);
+    const nlohmann::json& v = field(key);
     if (!v.is_number_integer()) throw io::InputError(where + ": " + key + ": expected a whole number");
     return v.get<long long>();
   };
   auto text = [&](const char* key) -> std::string {
-    const json& v = field(key);
+    const nlohmann::json& v = field(key);
     if (!v.is_string()) throw io::InputError(where + ": " + key + ": expected a string");
     return v.get<std::string>();
   };
@@ -130,7 +131,7 @@ ScenarioResult parseResultLine(const std::string& line, const std::string& where
   ScenarioResult r;
   r.index = static_cast<long>(integer("index"));
   if (r.index < 0) throw io::InputError(where + ": index: must be >= 0");
-  const json& seed = field("seed");
+  const nlohmann::json& seed = field("seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {
     throw io::InputError(where + ": seed: expected a whole number >= 0");
   }
