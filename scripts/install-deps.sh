@@ -13,7 +13,7 @@ packages=(
   ffmpeg
 )
 
-bash "$(dirname "$0")/slurm/install-deps.sh"  # slurm-wlm, munge, jq: the Slurm test
+[ -n "${STPLAN_SKIP_SLURM:-}" ] || bash "$(dirname "$0")/slurm/install-deps.sh"  # slurm-wlm, munge, jq: the Slurm test
 
 missing=()
 for p in "${packages[@]}"; do

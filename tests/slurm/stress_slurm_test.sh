@@ -31,7 +31,7 @@ cleanup() {
   bash "$repo/scripts/slurm/local-cluster.sh" down "$cluster" || true
   if [ "$passed" -ne 1 ]; then
     echo "--- logs of the failed run ($tmp) ---"
-    tail -n 30 "$tmp"/logs/* "$cluster"/log/*.log 2>/dev/null || true
+    tail -n 30 "$tmp"/runs/logs/* "$cluster"/log/*.log 2>/dev/null || true
   fi
   rm -rf "$tmp"
 }
@@ -46,11 +46,11 @@ SLURM_CONF=$(timeout 60 bash "$repo/scripts/slurm/local-cluster.sh" up "$cluster
 echo "slurm up in $((SECONDS - start)) s ($(nproc) CPUs)"
 
 # The whole run: 200 fields, bounded by nodes rather than wall-clock so that
-# every run of it gives the same results.
+# every run of it gives the same results (the options of the array below).
 opts=(--count 200 --seed 7100 --obstacles 3..12 --speed-ratio 2 --pieces 2 --shapes box,polygon
   --node-limit 20000 --time-limit 120 --no-png)
-mkdir -p "$tmp/logs"
-timeout 400 "$STPLAN" stress "${opts[@]}" -o "$tmp/local" >"$tmp/logs/local.out" 2>&1 &
+mkdir -p "$tmp/runs/logs"
+timeout 400 "$STPLAN" stress "${opts[@]}" -o "$tmp/local" >"$tmp/runs/logs/local.out" 2>&1 &
 local_pid=$!
 
 # Waits (at most $1 s) until none of the jobs $2 is pending, running or requeued.
@@ -70,14 +70,18 @@ job_state() {
 # A JSON file without the values under keys ending in "_seconds".
 strip_seconds() { jq -S 'walk(if type == "object" then with_entries(select(.key | endswith("_seconds") | not)) else . end)' "$1"; }
 
+# The commands of docs/cluster.md, word for word, from a folder that holds
+# the repository's scripts/.
 cd "$tmp"
-array=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --output="$tmp/logs/stress-%a.out" \
-  "$repo/scripts/slurm/stress.sbatch" "$tmp/run" "${opts[@]}")
-merge=$(sbatch --parsable --dependency=afterany:"$array" --output="$tmp/logs/merge.out" \
-  "$repo/scripts/slurm/merge.sbatch" "$tmp/run")
+ln -s "$repo/scripts" scripts
+array=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --output=runs/logs/stress-%a.out \
+  scripts/slurm/stress.sbatch runs/1 --count 200 --seed 7100 --obstacles 3..12 --speed-ratio 2 \
+  --pieces 2 --shapes box,polygon --node-limit 20000 --time-limit 120 --no-png)
+merge=$(sbatch --parsable --dependency=afterany:"$array" --output=runs/logs/merge.out \
+  scripts/slurm/merge.sbatch runs/1)
 echo "submitted array $array and merge $merge"
 wait_jobs 420 "$array,$merge"
-wait "$local_pid" || fail "local run: exit $? ($(tail -n 3 "$tmp/logs/local.out"))"
+wait "$local_pid" || fail "local run: exit $? ($(tail -n 3 "$tmp/runs/logs/local.out"))"
 echo "array and merge done in $((SECONDS - start)) s"
 
 # Every shard ran exactly once, with the CPUs it was given, and completed.
@@ -85,23 +89,23 @@ for i in 0 1 2 3; do
   runs=$(grep -c "ArrayJobId=$array ArrayTaskId=$i " "$cluster/log/jobcomp.txt" || true)
   [ "$runs" -eq 1 ] || fail "shard $i ran $runs times"
   [ "$(job_state "${array}_$i")" = "COMPLETED 0:0" ] || fail "task $i: $(job_state "${array}_$i")"
-  grep -q "shard $i/4, --jobs 1," "$tmp/logs/stress-$i.out" || fail "task $i: $(head -n 1 "$tmp/logs/stress-$i.out")"
-  [ -f "$tmp/run/shard-$i/complete.json" ] || fail "shard $i has no completion marker"
+  grep -q "shard $i/4, --jobs 1," "$tmp/runs/logs/stress-$i.out" || fail "task $i: $(head -n 1 "$tmp/runs/logs/stress-$i.out")"
+  [ -f "$tmp/runs/1/shard-$i/complete.json" ] || fail "shard $i has no completion marker"
 done
 [ "$(job_state "$merge")" = "COMPLETED 0:0" ] || fail "merge job: $(job_state "$merge")"
 
 # The merge equals the single run.
 check_merged() {
-  diff <(strip_seconds "$tmp/local/summary.json") <(strip_seconds "$tmp/run/all/summary.json") ||
+  diff <(strip_seconds "$tmp/local/summary.json") <(strip_seconds "$tmp/runs/1/all/summary.json") ||
     fail "$1: merged summary.json differs from the local run's"
   diff <(jq -c 'del(.plan_seconds, .check_seconds, .replay_seconds)' "$tmp/local/results.jsonl") \
-    <(jq -c 'del(.plan_seconds, .check_seconds, .replay_seconds)' "$tmp/run/all/results.jsonl") ||
+    <(jq -c 'del(.plan_seconds, .check_seconds, .replay_seconds)' "$tmp/runs/1/all/results.jsonl") ||
     fail "$1: merged results.jsonl differs from the local run's"
-  [ "$(jq -r .seed "$tmp/run/all/results.jsonl" | sort -n | uniq | wc -l)" -eq 200 ] &&
-    [ "$(wc -l <"$tmp/run/all/results.jsonl")" -eq 200 ] &&
-    diff -q <(jq -r .seed "$tmp/run/all/results.jsonl" | sort -n) <(seq 7100 7299) >/dev/null ||
+  [ "$(jq -r .seed "$tmp/runs/1/all/results.jsonl" | sort -n | uniq | wc -l)" -eq 200 ] &&
+    [ "$(wc -l <"$tmp/runs/1/all/results.jsonl")" -eq 200 ] &&
+    diff -q <(jq -r .seed "$tmp/runs/1/all/results.jsonl" | sort -n) <(seq 7100 7299) >/dev/null ||
     fail "$1: merged results.jsonl does not hold seeds 7100..7299 once each"
-  for f in summary.png report.html complete.json; do [ -f "$tmp/run/all/$f" ] || fail "$1: no $f in the merge"; done
+  for f in summary.png report.html complete.json; do [ -f "$tmp/runs/1/all/$f" ] || fail "$1: no $f in the merge"; done
 }
 check_merged "first merge"
 echo "shards ran once each; merge equals the local run ($((SECONDS - start)) s)"
@@ -112,21 +116,21 @@ scontrol requeue "${array}_2"
 scontrol update JobId="${array}_2" StartTime=now
 wait_jobs 120 "${array}_2"
 [ "$(grep -c "ArrayJobId=$array ArrayTaskId=2 " "$cluster/log/jobcomp.txt")" -ge 2 ] || fail "task 2 was not requeued"
-grep -q "restart 1" "$tmp/logs/stress-2.out" || fail "task 2: no second run in its log"
-rm -rf "$tmp/run/all"
-merge2=$(sbatch --parsable --output="$tmp/logs/merge2.out" "$repo/scripts/slurm/merge.sbatch" "$tmp/run")
+grep -q "restart 1" "$tmp/runs/logs/stress-2.out" || fail "task 2: no second run in its log"
+rm -rf "$tmp/runs/1/all"
+merge2=$(sbatch --parsable --output=runs/logs/merge2.out scripts/slurm/merge.sbatch runs/1)
 wait_jobs 120 "$merge2"
 [ "$(job_state "$merge2")" = "COMPLETED 0:0" ] || fail "merge after the requeue: $(job_state "$merge2")"
 check_merged "merge after the requeue"
 echo "a requeued shard merges to the same result ($((SECONDS - start)) s)"
 
 # A missing shard fails the merge job and is named.
-rm -rf "$tmp/run/shard-1" "$tmp/run/all"
-merge3=$(sbatch --parsable --output="$tmp/logs/merge3.out" "$repo/scripts/slurm/merge.sbatch" "$tmp/run")
+rm -rf "$tmp/runs/1/shard-1" "$tmp/runs/1/all"
+merge3=$(sbatch --parsable --output=runs/logs/merge3.out scripts/slurm/merge.sbatch runs/1)
 wait_jobs 120 "$merge3"
 [ "$(job_state "$merge3")" = "FAILED 1:0" ] || fail "merge without shard 1: $(job_state "$merge3")"
-grep -q "missing shard 1/4" "$tmp/logs/merge3.out" || fail "merge without shard 1: $(cat "$tmp/logs/merge3.out")"
-[ ! -e "$tmp/run/all/summary.json" ] || fail "merge without shard 1 wrote a summary"
+grep -q "missing shard 1/4" "$tmp/runs/logs/merge3.out" || fail "merge without shard 1: $(cat "$tmp/runs/logs/merge3.out")"
+[ ! -e "$tmp/runs/1/all/summary.json" ] || fail "merge without shard 1 wrote a summary"
 echo "a missing shard fails the merge job ($((SECONDS - start)) s)"
 
 passed=1
