@@ -13,6 +13,14 @@ option(STPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(STPLAN_BUILD_TESTS "Build the test suite" ON)
 option(STPLAN_BUILD_BENCH "Build the benchmarks" ON)
 option(STPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
+# The Python package (python/, pybind11): on by default, off in sanitizer
+# builds (a sanitized extension module cannot be loaded by a plain python3).
+if(STPLAN_SANITIZE OR STPLAN_FUZZ)
+  set(STPLAN_PYTHON_DEFAULT OFF)
+else()
+  set(STPLAN_PYTHON_DEFAULT ON)
+endif()
+option(STPLAN_PYTHON "Build the stplan Python package (python/, needs pybind11-dev and python3-dev)" ${STPLAN_PYTHON_DEFAULT})
 
 if(STPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -37,6 +45,9 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(stress)
 add_subdirectory(cli)
+if(STPLAN_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(STPLAN_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,54 @@
+# The Python package `stplan`: the compiled core stplan._core (pybind11) and
+# the pure-Python layer in stplan/. The build tree gets a complete package in
+# ${CMAKE_BINARY_DIR}/python/stplan (PYTHONPATH=build/python), and
+# `cmake --install` puts it into Python's site-packages (STPLAN_PYTHON_INSTALL_DIR).
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+
+pybind11_add_module(stplan_python MODULE
+  src/module.cpp
+  src/errors.cpp
+  src/interrupt.cpp
+  src/scenario.cpp
+  src/plan.cpp
+  src/check.cpp
+  src/replay.cpp
+  src/render.cpp
+  src/generate.cpp
+  src/stress.cpp)
+target_link_libraries(stplan_python PRIVATE stplan_planner stplan_io stplan_sim stplan_render stplan_stress)
+set(STPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/stplan)
+set_target_properties(stplan_python PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${STPLAN_PYTHON_PACKAGE_DIR})
+
+# The pure-Python files beside the core, copied on every build.
+file(GLOB STPLAN_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)
+file(GLOB STPLAN_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stplan/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/stplan/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/stplan/py.typed)
+add_custom_command(TARGET stplan_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${STPLAN_PYTHON_FILES} ${STPLAN_PYTHON_PACKAGE_DIR}
+  COMMENT "Copying the stplan Python package into ${STPLAN_PYTHON_PACKAGE_DIR}")
+
+# Where `cmake --install` puts the package: Debian's dist-packages of the
+# interpreter below CMAKE_INSTALL_PREFIX (e.g. /usr/local/lib/python3/dist-packages).
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c
+    "import os, sys, sysconfig; print(f'lib/python{sys.version_info[0]}.{sys.version_info[1]}/' + os.path.basename(sysconfig.get_path('purelib')))"
+  OUTPUT_VARIABLE STPLAN_PYTHON_DEFAULT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(STPLAN_PYTHON_INSTALL_DIR ${STPLAN_PYTHON_DEFAULT_DIR} CACHE STRING
+    "Folder, relative to CMAKE_INSTALL_PREFIX, into which `cmake --install` puts the stplan package")
+install(TARGETS stplan_python LIBRARY DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan)
+install(FILES ${STPLAN_PYTHON_FILES} DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan)
+
+# figure4() runs the stplan executable's figure4 command (application code,
+# not a library function): the package carries the executable in bin/ and
+# the shipped scenarios in scenarios/.
+add_dependencies(stplan_python stplan)
+add_custom_command(TARGET stplan_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${STPLAN_PYTHON_PACKAGE_DIR}/bin ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:stplan> ${STPLAN_PYTHON_PACKAGE_DIR}/bin/
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${STPLAN_SCENARIO_FILES} ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios/)
+install(FILES ${STPLAN_SCENARIO_FILES} DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan/scenarios)
+install(PROGRAMS $<TARGET_FILE:stplan> DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan/bin)
