@@ -52,3 +52,10 @@ add_custom_command(TARGET stplan_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${STPLAN_SCENARIO_FILES} ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios/)
 install(FILES ${STPLAN_SCENARIO_FILES} DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan/scenarios)
 install(PROGRAMS $<TARGET_FILE:stplan> DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan/bin)
+
+if(STPLAN_BUILD_BENCH)
+  # bench/plan_overhead.py: planning through Python against the C++ call.
+  add_executable(plan_overhead bench/plan_overhead.cpp)
+  target_link_libraries(plan_overhead PRIVATE stplan_planner stplan_io)
+  set_target_properties(plan_overhead PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+endif()
