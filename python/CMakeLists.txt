@@ -2,9 +2,14 @@
 # the pure-Python layer in stplan/. The build tree gets a complete package in
 # ${CMAKE_BINARY_DIR}/python/stplan (PYTHONPATH=build/python), and
 # `cmake --install` puts it into Python's site-packages (STPLAN_PYTHON_INSTALL_DIR).
+# The target is Debian's system Python (/usr/bin/python3), whatever python3
+# comes first on PATH; -DPython3_EXECUTABLE=... builds for another one (setup.py
+# passes the interpreter pip runs).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.10 REQUIRED CONFIG)
+find_package(pybind11 2.10 REQUIRED CONFIG)  # uses the Python3 found above
 
 pybind11_add_module(stplan_python MODULE
   src/module.cpp

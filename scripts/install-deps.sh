@@ -11,6 +11,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfreetype-dev fonts-dejavu-core libpng-dev
   ffmpeg
+  # the Python package (python/): Debian's Python 3.11, pybind11, NumPy; pytest,
+  # matplotlib and PIL for its tests and example; pip, venv for `pip install ./python`
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pil
+  python3-pip python3-setuptools python3-wheel python3-venv
 )
 
 missing=()

@@ -10,6 +10,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+bash python/run_tests.sh build  # the Python package's pytest suite, with Debian's /usr/bin/python3
 bash scripts/ci-stress.sh build  # 300 seeded random fields; fails on any collision or disagreement (~1 min)
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTPLAN_SANITIZE=ON -DSTPLAN_BUILD_BENCH=OFF

@@ -33,7 +33,26 @@ def run_cli(cli):
 def without_seconds(text: str) -> str:
     """Plan or summary text with every "*_seconds" figure (wall-clock, the only
     values that differ between identical runs) replaced by 0."""
-    return re.sub(r'("[a-z_]*_seconds":)(-?[0-9.eE+-]+)', r"\g<1>0", text)
+    return re.sub(r'("[a-z_]*_seconds":\s*)(-?[0-9.eE+-]+)', r"\g<1>0", text)
+
+
+def assert_close(a, b, where="") -> None:
+    """The same JSON structure, numbers equal to 1e-12 (a box read back from
+    its written centre and half extents may differ from the first in the last bit;
+    a polytope's hull may list its vertices in another order)."""
+    if isinstance(a, dict):
+        assert a.keys() == b.keys(), where
+        for k in a:
+            x, y = (sorted(a[k]), sorted(b[k])) if k == "vertices" else (a[k], b[k])
+            assert_close(x, y, f"{where}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_close(x, y, f"{where}[{i}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert abs(a - b) <= 1e-12, f"{where}: {a} != {b}"
+    else:
+        assert a == b, where
 
 
 def load_json(path) -> dict:

@@ -53,7 +53,7 @@ def test_a_colliding_plan_is_reported():
     exact, box2d = stplan.check(s, p), stplan.replay(s, p)
     assert not exact.valid and not exact.collision_free and exact.contacts
     assert not box2d.valid and box2d.contacts
-    assert exact.contacts[0]["id"] == box2d.contacts[0]["id"]
+    assert exact.contacts[0]["obstacle"] == box2d.contacts[0]["obstacle"] == "B"
 
 
 def test_bad_input():

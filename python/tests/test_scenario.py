@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import stplan
-from conftest import SCENARIOS, load_json
+from conftest import SCENARIOS, assert_close, load_json
 
 
 def subset(original, view, where="") -> None:
@@ -32,23 +32,25 @@ def test_file_dict_file_round_trip(path, tmp_path):
     from_dict = stplan.Scenario.from_dict(load_json(path))
     assert loaded.to_dict() == from_dict.to_dict()
     assert loaded == from_dict
-    if "polygon" not in path.read_text():  # a polygon's view lists its hull's vertices
+    if '"vertices"' not in path.read_text():  # a polygon's or polytope's view lists its hull's vertices
         subset(load_json(path), loaded.to_dict())
     loaded.save(tmp_path / "again.json")
+    assert (tmp_path / "again.json").read_text() == loaded.to_json()
     again = stplan.Scenario.load(tmp_path / "again.json")
-    assert again.to_dict() == loaded.to_dict()
-    assert stplan.Scenario.from_dict(again.to_dict()).to_json() == loaded.to_json()
+    assert_close(again.to_dict(), loaded.to_dict())
+    assert stplan.Scenario.from_dict(again.to_dict()) == again
     assert loaded.dim == len(load_json(path)["workspace"]["min"])
 
 
 def test_view_is_the_cli_writers(run_cli, tmp_path):
     # `stplan generate` prints the C++ writer's text of its scenario: the same bytes.
     text = run_cli("generate", "--seed", 7, "--obstacles", 12, "--shapes", "box,polygon").stdout
-    s = stplan.Scenario.from_json(text)
-    assert s.to_json() == text
     assert stplan.generate(7, 12, shapes="box,polygon").to_json() == text
-    assert stplan.generate(7, 12, shapes=["polygon", "box"], output=tmp_path / "g.json") == s
+    s = stplan.generate(7, 12, shapes=["polygon", "box"], output=tmp_path / "g.json")
     assert (tmp_path / "g.json").read_text() == text
+    # Read back, the reader's view is the written one (to rounding of the polygons' hulls).
+    assert_close(stplan.Scenario.from_json(text).to_dict(), s.to_dict())
+    assert_close(stplan.Scenario.load(tmp_path / "g.json").to_dict(), json.loads(text))
 
 
 def build_2d(**robot) -> stplan.Scenario:

@@ -4,7 +4,7 @@ import json
 import pytest
 
 import stplan
-from conftest import load_json, without_seconds
+from conftest import load_json
 
 
 def test_generate_options_are_the_clis(run_cli):
@@ -28,8 +28,17 @@ def test_generate_bad_options(kwargs, path):
     assert e.value.path == path
 
 
+def without_seconds(value):
+    """The summary without its wall-clock "*_seconds" figures."""
+    if isinstance(value, dict):
+        return {k: without_seconds(v) for k, v in value.items() if not k.endswith("_seconds")}
+    if isinstance(value, list):
+        return [without_seconds(v) for v in value]
+    return value
+
+
 def comparable(summary: dict) -> str:
-    return without_seconds(json.dumps(summary, sort_keys=True))
+    return json.dumps(without_seconds(summary), sort_keys=True)
 
 
 def test_stress_summary_is_the_clis(run_cli, tmp_path):
