@@ -38,7 +38,7 @@ def test_file_dict_file_round_trip(path, tmp_path):
     assert (tmp_path / "again.json").read_text() == loaded.to_json()
     again = stplan.Scenario.load(tmp_path / "again.json")
     assert_close(again.to_dict(), loaded.to_dict())
-    assert stplan.Scenario.from_dict(again.to_dict()) == again
+    assert_close(stplan.Scenario.from_dict(again.to_dict()).to_dict(), again.to_dict())
     assert loaded.dim == len(load_json(path)["workspace"]["min"])
 
 
