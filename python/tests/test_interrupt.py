@@ -10,7 +10,7 @@ import pytest
 import stplan
 from conftest import ROOT, load_json, without_seconds
 
-HARD = dict(seed=3, obstacles=300, workspace=12.0)  # plans for its whole budget
+HARD = dict(seed=5, obstacles=800, workspace=20.0, pieces=4)  # plans for its whole budget (> 20 s)
 
 
 def interrupt_after(seconds: float) -> threading.Timer:

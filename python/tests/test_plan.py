@@ -111,7 +111,7 @@ def test_two_threads_plan_the_same_plans():
 def test_gil_is_released_while_planning():
     # A plan that runs for its whole 1.5 s budget in a thread; meanwhile this
     # thread keeps running Python, which it could not if plan() held the GIL.
-    s = stplan.generate(3, 300, workspace=12.0)
+    s = stplan.generate(5, 800, workspace=20.0, pieces=4)
     started, ticks = [], []
     worker = threading.Thread(target=lambda: (started.append(time.monotonic()),
                                               stplan.plan(s, time_limit=1.5, node_limit=10**9)))
