@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "stplan/io/io.h"
 #include "stplan/render/figure4.h"
+#include "stplan/render/plan_tracks.h"
 #include "stplan/render/png.h"
 #include "stplan/render/renderer.h"
 #include "stplan/render/video.h"
@@ -20,22 +21,6 @@ namespace stplan::cli {
 namespace {
 
 constexpr int kMinSize = 16, kMaxSize = 4096;
-
-/// Plan colours: black, then hues far from the obstacles' palette.
-render::Rgba planColor(std::size_t i) {
-  static const render::Rgba kColors[] = {{0, 0, 0, 255}, {110, 110, 110, 255}, {150, 0, 150, 255}, {0, 110, 80, 255}};
-  return i < 4 ? kColors[i] : render::obstacleColor(i + 5);
-}
-
-/// Where the motion ends when no plan says: the obstacles' last switch, or 10 s.
-double defaultEnd(const planner::Scenario& s, const std::vector<render::RobotTrack>& tracks) {
-  if (const double end = render::motionEndTime(tracks); end > 0) return end;
-  double end = 0;
-  for (const planner::Obstacle& o : s.obstacles) {
-    if (std::isfinite(o.restTime())) end = std::max(end, o.restTime());
-  }
-  return end > 0 ? end : 10.0;
-}
 
 std::string timeFileName(double t) {
   char buf[48];
@@ -94,7 +79,7 @@ Action addRenderCommand(CLI::App& app) {
       const planner::Plan plan = io::readPlanFile(args->plans[i], scenario.dim());
       render::RobotTrack track;
       track.label = std::filesystem::path(args->plans[i]).stem().string();
-      track.color = planColor(i);
+      track.color = render::planColor(i);
       track.radius_m = scenario.robot.radius;
       if (plan.status == planner::PlanStatus::kSolved) {
         track.trajectory = plan.trajectory;
@@ -115,7 +100,7 @@ Action addRenderCommand(CLI::App& app) {
       std::cout << "wrote " << path << " (" << render::timeLabel(t) << ")\n";
     }
     if (!args->video.empty() || !args->frames.empty()) {
-      const double end = args->end ? *args->end : defaultEnd(scenario, tracks);
+      const double end = args->end ? *args->end : render::defaultMotionEnd(scenario, tracks);
       const int n = render::writeMotion(
           render::frameTimes(end, args->fps),
           [&](double t) { return render::renderMotionFrame(renderer, scenario, tracks, t, size); }, args->video,

@@ -4,7 +4,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -12,7 +11,8 @@
 #include "interrupt.h"
 #include "native.h"
 #include "stplan/io/io.h"
-#include "stplan/render/figure4.h"  // motionEndTime, frameTimes, renderMotionFrame
+#include "stplan/render/figure4.h"  // frameTimes, renderMotionFrame
+#include "stplan/render/plan_tracks.h"
 #include "stplan/render/renderer.h"
 #include "stplan/render/video.h"
 
@@ -24,12 +24,6 @@ namespace {
 
 constexpr int kMinSize = 16, kMaxSize = 4096;
 
-/// The plan colours of `stplan render`: black, then hues far from the obstacles' palette.
-render::Rgba planColor(std::size_t i) {
-  static const render::Rgba kColors[] = {{0, 0, 0, 255}, {110, 110, 110, 255}, {150, 0, 150, 255}, {0, 110, 80, 255}};
-  return i < 4 ? kColors[i] : render::obstacleColor(i + 5);
-}
-
 /// One track per plan, as `stplan render` makes them (an unsolved plan draws nothing).
 std::vector<render::RobotTrack> tracksOf(const planner::Scenario& scenario, const std::vector<const NativePlan*>& plans,
                                          const std::vector<std::string>& labels) {
@@ -39,7 +33,7 @@ std::vector<render::RobotTrack> tracksOf(const planner::Scenario& scenario, cons
     if (plans[i]->dim != scenario.dim()) throw io::InputError("plans[" + std::to_string(i) + "]: not of the scenario's dimension");
     render::RobotTrack track;
     track.label = labels[i];
-    track.color = planColor(i);
+    track.color = render::planColor(i);
     track.radius_m = scenario.robot.radius;
     if (plans[i]->plan.status == planner::PlanStatus::kSolved) track.trajectory = plans[i]->plan.trajectory;
     tracks.push_back(std::move(track));
@@ -79,16 +73,6 @@ py::array_t<std::uint8_t> renderFrame(const planner::Scenario& scenario, const s
   return rgbArray(image);
 }
 
-/// Where the motion ends when no plan says: the obstacles' last switch, or 10 s (as `stplan render`).
-double defaultEnd(const planner::Scenario& s, const std::vector<render::RobotTrack>& tracks) {
-  if (const double end = render::motionEndTime(tracks); end > 0) return end;
-  double end = 0;
-  for (const planner::Obstacle& o : s.obstacles) {
-    if (std::isfinite(o.restTime())) end = std::max(end, o.restTime());
-  }
-  return end > 0 ? end : 10.0;
-}
-
 int renderVideo(const planner::Scenario& scenario, const std::vector<const NativePlan*>& plans,
                 const std::vector<std::string>& labels, const std::string& video, const std::string& frames, int fps,
                 std::optional<double> end, int size) {
@@ -106,7 +90,7 @@ int renderVideo(const planner::Scenario& scenario, const std::vector<const Nativ
   {
     py::gil_scoped_release release;
     render::Renderer renderer;
-    const double until = end ? *end : defaultEnd(scenario, tracks);
+    const double until = end ? *end : render::defaultMotionEnd(scenario, tracks);
     n = render::writeMotion(
         render::frameTimes(until, fps),
         [&](double t) { return render::renderMotionFrame(renderer, scenario, tracks, t, {size, size}); }, video, frames,

@@ -10,13 +10,14 @@ import numpy as np
 
 from . import _core
 from ._errors import fail, reading
+from ._native import NativeFile
 from ._scenario import Scenario
 
 OBJECTIVES = ("min_time", "fixed_time", "min_distance")
 
 
-class Plan:
-    """A stplan-plan/1 plan.
+class Plan(NativeFile):
+    """A stplan-plan/1 plan; to_json() and save() give the bytes `stplan plan -o` writes.
 
     ``status`` is "solved", "infeasible" or "failed" (a limit stopped the
     search); ``reason`` says why when not solved. ``trajectory`` holds rows
@@ -39,15 +40,6 @@ class Plan:
     def from_json(cls, text: str, scenario: Scenario | int) -> "Plan":
         dim = scenario if isinstance(scenario, int) else scenario.dim
         return cls(_core.Plan.parse(text, dim))
-
-    def to_json(self) -> str:
-        """stplan-plan/1 text, byte for byte what `stplan plan -o` writes."""
-        return self._native.to_json()
-
-    def save(self, path: str | os.PathLike) -> None:
-        """Writes the plan file atomically (creates missing folders)."""
-        with reading(path):
-            self._native.save(os.fspath(path))
 
     @property
     def status(self) -> str:

@@ -10,6 +10,7 @@ from typing import Any, Sequence
 
 from . import _core
 from ._errors import reading
+from ._native import NativeFile
 
 Vector = Sequence[float]
 
@@ -110,8 +111,8 @@ class Workspace:
         return {"min": _vec(self.min), "max": _vec(self.max)}
 
 
-class Scenario:
-    """A validated stplan-scenario/1 scenario.
+class Scenario(NativeFile):
+    """A validated stplan-scenario/1 scenario; to_json() and save() give the C++ writer's text.
 
     Build one in code::
 
@@ -162,19 +163,10 @@ class Scenario:
         """From the JSON document as a dict (NumPy arrays allowed for vectors)."""
         return cls.from_json(json.dumps(d, default=_plain))
 
-    def to_json(self) -> str:
-        """stplan-scenario/1 text, as the CLI writes it."""
-        return self._native.to_json()
-
     def to_dict(self) -> dict:
         """The C++ reader's view of the scenario as a JSON dict (defaults filled in,
         boxes as centre and half extents, polygons by their hull's vertices)."""
         return json.loads(self.to_json())
-
-    def save(self, path: str | os.PathLike) -> None:
-        """Writes the scenario file atomically (creates missing folders)."""
-        with reading(path):
-            self._native.save(os.fspath(path))
 
     @property
     def name(self) -> str:
