@@ -22,7 +22,7 @@ pybind11_add_module(stplan_python MODULE
   src/render.cpp
   src/generate.cpp
   src/stress.cpp)
-target_link_libraries(stplan_python PRIVATE stplan_planner stplan_io stplan_sim stplan_render stplan_stress)
+target_link_libraries(stplan_python PRIVATE stplan::planner stplan::io stplan::sim stplan::render stplan::stress)
 set(STPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/stplan)
 set_target_properties(stplan_python PROPERTIES
   OUTPUT_NAME _core
@@ -61,6 +61,6 @@ install(PROGRAMS $<TARGET_FILE:stplan> DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/
 if(STPLAN_BUILD_BENCH)
   # bench/plan_overhead.py: planning through Python against the C++ call.
   add_executable(plan_overhead bench/plan_overhead.cpp)
-  target_link_libraries(plan_overhead PRIVATE stplan_planner stplan_io)
+  target_link_libraries(plan_overhead PRIVATE stplan::planner stplan::io)
   set_target_properties(plan_overhead PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 endif()

@@ -27,7 +27,7 @@ constexpr int kMinSize = 16, kMaxSize = 4096;
 /// One track per plan, as `stplan render` makes them (an unsolved plan draws nothing).
 std::vector<render::RobotTrack> tracksOf(const planner::Scenario& scenario, const std::vector<const NativePlan*>& plans,
                                          const std::vector<std::string>& labels) {
-  if (labels.size() != plans.size()) throw std::invalid_argument("labels: need one per plan");
+  if (labels.size() != plans.size()) throw io::InputError("labels: need one per plan");
   std::vector<render::RobotTrack> tracks;
   for (std::size_t i = 0; i < plans.size(); ++i) {
     if (plans[i]->dim != scenario.dim()) throw io::InputError("plans[" + std::to_string(i) + "]: not of the scenario's dimension");
