@@ -12,6 +12,10 @@ packages=(
   libfreetype-dev fonts-dejavu-core libpng-dev
   python3 python3-jsonschema
   ffmpeg
+  # the Python package (python/): Debian's Python 3.11, pybind11, NumPy; pytest,
+  # matplotlib and PIL for its tests and example; pip, venv for `pip install ./python`
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pil
+  python3-pip python3-setuptools python3-wheel python3-venv
 )
 
 [ -n "${STPLAN_SKIP_SLURM:-}" ] || bash "$(dirname "$0")/slurm/install-deps.sh"  # slurm-wlm, munge, jq: the Slurm test
