@@ -23,6 +23,7 @@ add_library(stplan_planner
   src/planner.cpp
   src/exact_milp.cpp
   src/lower_bound.cpp
+  src/search/static_bound.cpp
   src/field_generator.cpp
 )
 add_library(stplan::planner ALIAS stplan_planner)
