@@ -10,3 +10,10 @@ target_link_libraries(replay_bench PRIVATE stplan_sim stplan_planner)
 # Rendering: an 800 x 800 frame of 50 obstacles through OSMesa (issue 5).
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE stplan_render stplan_planner)
+
+# Plan quality: arrival against proved K-segment optima and the lower bound;
+# static mazes and polygon grids with patrolling boxes (docs/quality.md).
+add_executable(quality_bench quality_bench.cpp)
+target_link_libraries(quality_bench PRIVATE stplan_planner)
+# The static shortest-path bound is internal to planner/src.
+target_include_directories(quality_bench PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
