@@ -96,10 +96,17 @@ add_dependencies(test_render_cli stplan)
 
 # The certified optimum: plan --exact K (Cbc MILP) and the lower bound (issue 7).
 stplan_test(test_exact
-  SOURCES planner/exact_test.cpp
+  SOURCES planner/exact_test.cpp planner/static_bound_exact_test.cpp
   LIBS stplan_planner stplan_io
   LABELS no_sanitizer)
 add_dependencies(test_exact stplan)
+target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+# The static shortest-path bound in stats.lower_bound (internal header).
+stplan_test(test_static_bound
+  SOURCES planner/static_bound_test.cpp
+  LIBS stplan_planner stplan_io)
+target_include_directories(test_static_bound PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 # stress/: random-field stress runs, shards, merge and report (issue 8).
 stplan_test(test_stress

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "search/static_bound.h"
 #include "stplan/planner/checker.h"
 #include "stplan/planner/spacetime.h"
 
@@ -16,7 +17,7 @@ constexpr int kMaxBisections = 80;
 
 }  // namespace
 
-double arrivalLowerBound(const Scenario& sc) {
+double freeSpaceLowerBound(const Scenario& sc) {
   const Robot& robot = sc.robot;
   const VecX dx = robot.goal - robot.start;
   const double dist = robot.speed_norm == SpeedNorm::kInf ? dx.cwiseAbs().maxCoeff() : dx.norm();
@@ -58,6 +59,11 @@ double arrivalLowerBound(const Scenario& sc) {
     (safeFrom(mid) ? hi : lo) = mid;
   }
   return lo;
+}
+
+double arrivalLowerBound(const Scenario& sc) {
+  const double free_space = freeSpaceLowerBound(sc);
+  return std::max(free_space, staticArrivalBound(sc).value_or(free_space));
 }
 
 }  // namespace stplan::planner::internal

@@ -15,6 +15,10 @@ namespace stplan::planner::internal {
 /// it inherits the checker's tolerance band and never exceeds a feasible
 /// arrival (unlike the planner's t_goal_min, which uses the corner-cut,
 /// slightly larger inflation). `scenario` has the options' overrides applied.
+double freeSpaceLowerBound(const Scenario& scenario);
+
+/// The larger of the free-space bound and the static shortest-path bound
+/// (search/static_bound.h): what stats.lower_bound reports for min_time.
 double arrivalLowerBound(const Scenario& scenario);
 
 }  // namespace stplan::planner::internal

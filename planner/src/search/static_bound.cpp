@@ -24,11 +24,10 @@ using Vec2 = Eigen::Vector2d;
 int discSides(std::size_t obstacles) {
   return std::clamp(static_cast<int>(2400 / std::max<std::size_t>(obstacles, 1)) / 4 * 4, 8, 32);
 }
-// Rounding guard (m): a segment is blocked only where it runs deeper than
-// this inside an obstacle, and a vertex counts as touching another obstacle
-// within kTouch of it. Both err towards a shorter path, never a longer one.
+// Rounding guard (m): a segment is blocked, and a vertex dropped, only
+// where it lies deeper than this inside an obstacle (erring towards a
+// shorter path, never a longer one).
 constexpr double kDeep = 1e-9;
-constexpr double kTouch = 1e-7;
 // The checker allows 1e-12 m beyond vmax * dt per segment: this covers
 // plans of up to 1000 segments.
 constexpr double kSegmentAllowance = 1e-9;
@@ -104,13 +103,15 @@ std::optional<Poly> grown(const ConvexPolytope& body, double disc, int sides, bo
   for (const VecX& x : body.vertices()) pts.emplace_back(x[0], x[1]);
   std::vector<Vec2> base = hull(pts);
   if (disc > 0.0) {
-    // Circumradius of the polygon: disc (inscribed in the disc) or
-    // disc / cos(pi / n) (its edges tangent to the disc).
+    // Inscribed in the disc: vertices on it, at 0 and 90 degrees among
+    // them. Circumscribed: turned by half a side, circumradius
+    // disc / cos(pi / n), so that its edges touch the disc there.
     const double r = circumscribed ? disc / std::cos(std::numbers::pi / sides) : disc;
+    const double turn = circumscribed ? 0.5 : 0.0;
     std::vector<Vec2> sum;
     for (const Vec2& p : base) {
       for (int k = 0; k < sides; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / sides;
+        const double a = 2.0 * std::numbers::pi * (k + turn) / sides;
         sum.push_back(p + r * Vec2(std::cos(a), std::sin(a)));
       }
     }
@@ -195,19 +196,22 @@ class Grid {
   long now_ = 0;
 };
 
-// A node of the visibility graph: start, goal, or a vertex of a polygon.
+// A node of the visibility graph: start, goal, or a vertex of a polygon
+// (one node per polygon, also where polygons share a vertex).
 struct Node {
   Vec2 x;
-  int poly = -1;    // -1 for start and goal
+  int poly = -1;  // -1 for start and goal
   int vertex = 0;
-  bool lone = false;  // no other polygon within kTouch: its edges must be tangent
 };
 
-// Whether u-w may be an edge of a shortest path at u: where only u's own
-// polygon is near u, a shortest path that bends there leaves along a line
-// that has the polygon on one side (else the bend could be cut short).
+// Whether u-w may be an edge of a shortest path at u: a shortest path that
+// bends at u wraps some polygon that has u as a vertex and leaves along a
+// line with that polygon on one side (else the bend could be cut short; a
+// polygon whose inside lies on both sides of the line contains the
+// continuation of an edge, and so lies outside the turn). u's node of that
+// polygon keeps the edge.
 bool tangentAt(const Node& u, const Vec2& w, const std::vector<Poly>& polys) {
-  if (u.poly < 0 || !u.lone) return true;
+  if (u.poly < 0) return true;
   const std::vector<Vec2>& v = polys[u.poly].v;
   const std::size_t m = v.size();
   const Vec2 d = w - u.x;
@@ -245,7 +249,7 @@ std::optional<double> staticPathLength(const Scenario& sc, double disc, bool cir
   // The checker lets waypoints lie endpoint_tolerance outside the
   // workspace, and the start and goal be missed by as much again.
   const CheckOptions check;
-  const Vec2 grow = Vec2::Constant(2.0 * check.endpoint_tolerance + kTouch);
+  const Vec2 grow = Vec2::Constant(2.0 * check.endpoint_tolerance + kDeep);
   const Vec2 ws_lo = Vec2(sc.workspace.min[0], sc.workspace.min[1]) - grow;
   const Vec2 ws_hi = Vec2(sc.workspace.max[0], sc.workspace.max[1]) + grow;
 
@@ -256,16 +260,13 @@ std::optional<double> staticPathLength(const Scenario& sc, double disc, bool cir
       // A shortest path bends only at vertices of the free space, so not
       // at a vertex outside the workspace or deep inside another polygon.
       if ((x.array() < ws_lo.array()).any() || (x.array() > ws_hi.array()).any()) continue;
-      bool inside = false, lone = true;
+      bool inside = false;
       for (std::size_t k = 0; k < polys.size() && !inside; ++k) {
-        if (k == j) continue;
         const Poly& q = polys[k];
-        if ((x.array() < q.lo.array() - kTouch).any() || (x.array() > q.hi.array() + kTouch).any()) continue;
-        const double s = q.outside(x);
-        inside = s < -kDeep;
-        lone = lone && s > kTouch;
+        if (k == j || (x.array() <= q.lo.array()).any() || (x.array() >= q.hi.array()).any()) continue;
+        inside = q.outside(x) < -kDeep;
       }
-      if (!inside) nodes.push_back({x, static_cast<int>(j), static_cast<int>(i), lone});
+      if (!inside) nodes.push_back({x, static_cast<int>(j), static_cast<int>(i)});
     }
   }
 
