@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <sstream>
 
 #include "cell_search.h"
 #include "exact_milp.h"
@@ -184,6 +185,22 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
   }
 
   if (options.exact_segments > 0) return internal::planExact(sc, problem, options, t0, std::move(out));
+  if (sc.objective.type == ObjectiveType::kFixedTime) {
+    // No valid plan arrives before the lower bound, so none arrives at an
+    // earlier final_time (the checker allows 1e-6 s): a proof, where the
+    // search would run to its limit among moving obstacles.
+    const double earliest = internal::arrivalLowerBound(sc);
+    if (earliest > *sc.objective.final_time + 1e-6) {
+      std::ostringstream why;
+      why << "objective.final_time = " << *sc.objective.final_time
+          << " s is too early: no valid plan reaches the goal before " << earliest
+          << " s (at vmax round the obstacles that never move, or once resting at the goal is safe)";
+      out.status = PlanStatus::kInfeasible;
+      out.reason = why.str();
+      out.stats["plan_seconds"] = seconds();
+      return out;
+    }
+  }
 
   internal::SearchLimits limits;
   limits.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

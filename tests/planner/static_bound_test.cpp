@@ -10,6 +10,7 @@
 #include "search/static_bound.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
+#include "stplan/planner/field_generator.h"
 #include "stplan/planner/planner.h"
 #include "planner/static_fields.h"
 #include "test_util.h"
@@ -222,6 +223,34 @@ TEST(StaticBound, IsThePlannersLowerBoundForMinTime) {
   EXPECT_GE(p.stats.at("lower_bound"), 10.0 - kAllowance);
   EXPECT_LE(p.stats.at("lower_bound"), p.arrivalTime() + 1e-9);
   EXPECT_NEAR(p.stats.at("optimality_gap"), (p.arrivalTime() - p.stats.at("lower_bound")) / p.arrivalTime(), 1e-12);
+}
+
+TEST(StaticBound, FixedTimeBeforeTheWayRoundIsInfeasible) {
+  // 25 moving obstacles and a static wall from the floor to y = 8 between
+  // start and goal: final_time after the straight line but before the way
+  // over the wall. Without the bound the search runs to its time limit
+  // (status failed).
+  FieldOptions f;
+  f.seed = 7;
+  f.obstacles = 25;
+  f.max_pieces = 3;
+  f.speed_ratio = 1.5;
+  Scenario sc = generateField(f);
+  sc.obstacles.push_back({"wall", ShapeKind::kBox, ConvexPolytope::box(vec({5, 4}), vec({0.2, 4})), {}});
+  const std::optional<double> way_round = staticArrivalBound(sc);
+  ASSERT_TRUE(way_round);
+  const double straight = (sc.robot.goal - sc.robot.start).cwiseAbs().maxCoeff();
+  ASSERT_LT(straight + 0.5, *way_round - 0.2);
+  PlannerOptions o;
+  o.objective = ObjectiveType::kFixedTime;
+  o.final_time = *way_round - 0.2;
+  o.time_limit_s = 3.0;
+  const Plan p = plan(sc, o);
+  EXPECT_EQ(p.status, PlanStatus::kInfeasible) << p.reason;
+  EXPECT_NE(p.reason.find("final_time"), std::string::npos) << p.reason;
+  // Late enough, the bound does not refuse it.
+  o.final_time = *way_round + 5.0;
+  EXPECT_EQ(plan(sc, o).reason.find("too early"), std::string::npos);
 }
 
 }  // namespace
