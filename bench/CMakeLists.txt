@@ -18,3 +18,10 @@ target_include_directories(merge_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/stres
 target_link_libraries(merge_bench PRIVATE stplan_stress stplan_io)
 target_compile_definitions(merge_bench PRIVATE STPLAN_BINARY="$<TARGET_FILE:stplan>")
 add_dependencies(merge_bench stplan)
+
+# Plan quality: arrival against proved K-segment optima and the lower bound;
+# static mazes and polygon grids with patrolling boxes (docs/quality.md).
+add_executable(quality_bench quality_bench.cpp)
+target_link_libraries(quality_bench PRIVATE stplan_planner stplan_fields stplan_io)
+# The static shortest-path bound is internal to planner/src.
+target_include_directories(quality_bench PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

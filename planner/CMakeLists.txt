@@ -49,6 +49,7 @@ add_library(stplan_planner
   src/planner.cpp
   src/exact_milp.cpp
   src/lower_bound.cpp
+  src/search/static_bound.cpp
 )
 add_library(stplan::planner ALIAS stplan_planner)
 set_target_properties(stplan_planner PROPERTIES EXPORT_NAME planner POSITION_INDEPENDENT_CODE ON)
