@@ -40,6 +40,11 @@ add_library(stplan_planner
   src/search/problem.cpp
   src/search/sequence_lp.cpp
   src/search/transition.cpp
+  src/search/cell_faces.cpp
+  src/search/search_node.cpp
+  src/search/windowed_lp.cpp
+  src/search/moves.cpp
+  src/search/goal_candidates.cpp
   src/search/cell_search.cpp
   src/search/lattice_search.cpp
   src/search/path_cells.cpp

@@ -63,10 +63,8 @@ internal::SearchResult latticePlan(const internal::Problem& problem, const std::
                                    const std::function<bool(const std::vector<VecX>&)>& accept, long& states) {
   internal::SearchResult r;
   r.status = internal::SearchStatus::kLimit;
-  r.reason = "no plan on the lattice";
   internal::LatticeLimits ll;
-  ll.deadline = limits.deadline;
-  ll.should_stop = limits.should_stop;
+  ll.budget = limits.budget;
   for (double fraction : fractions) {
     internal::LatticePath path = internal::latticePath(problem, fraction * extent(problem), ll);
     states += path.states;
@@ -113,8 +111,9 @@ std::optional<internal::SearchResult> improvedLatticePlan(
   if (lattice.value == kForever) return lattice;
   internal::SearchLimits better = limits;
   better.first_plan_budget = 0;
-  better.incumbent = lattice.value;
-  internal::SearchResult improved = internal::searchCells(problem, better, accept);
+  internal::SearchStrategy strategy;
+  strategy.incumbent = lattice.value;
+  internal::SearchResult improved = internal::searchCells(problem, better, strategy, accept);
   counts.nodes += improved.nodes_expanded;
   counts.lps += improved.lps_solved;
   if (improved.status == internal::SearchStatus::kFound && !improved.points.empty()) return improved;
@@ -133,7 +132,7 @@ std::optional<internal::SearchResult> fallbacks(const internal::Problem& problem
   const std::vector<double> spacings = problem.dim == 2 ? list(kReachSpacings2d) : std::vector<double>{kReachSpacing3d};
   for (double fraction : spacings) {
     const internal::ReachResult reach =
-        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.deadline);
+        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.budget.deadline);
     if (!reach.empties) continue;
     internal::SearchResult proof;
     proof.status = internal::SearchStatus::kExhausted;
@@ -186,10 +185,8 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
   if (options.exact_segments > 0) return internal::planExact(sc, problem, options, t0, std::move(out));
 
   internal::SearchLimits limits;
-  limits.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(options.time_limit_s));
-  limits.node_limit = options.node_limit;
-  limits.should_stop = options.should_stop;
+  limits.budget.deadline = internal::Budget::after(t0, options.time_limit_s);
+  limits.budget.should_stop = options.should_stop;
   Trajectory accepted;
   auto accept = [&](const std::vector<VecX>& points) {
     Trajectory t = internal::trajectoryOf(points, sc.dim());
@@ -210,15 +207,16 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
   for (int round = 0;; ++round) {
     static constexpr struct { double weight; bool newest_first, located_faces; } kRounds[] = {
         {3.0, false, false}, {8.0, true, true}, {1.5, false, false}, {3.0, true, true}};
-    limits.greedy_weight = kRounds[round % 4].weight;
-    limits.newest_first = kRounds[round % 4].newest_first;
-    limits.located_faces = kRounds[round % 4].located_faces;
+    internal::SearchStrategy strategy;
+    strategy.greedy_weight = kRounds[round % 4].weight;
+    strategy.newest_first = kRounds[round % 4].newest_first;
+    strategy.located_faces = kRounds[round % 4].located_faces;
     limits.first_plan_budget = kFirstRoundBudget << std::min(round, 40);
-    if (limits.node_limit > 0) limits.node_limit = std::max(1L, options.node_limit - counts.nodes);
-    r = internal::searchCells(problem, limits, accept);
+    if (options.node_limit > 0) limits.budget.node_limit = std::max(1L, options.node_limit - counts.nodes);
+    r = internal::searchCells(problem, limits, strategy, accept);
     counts.nodes += r.nodes_expanded;
     counts.lps += r.lps_solved;
-    if (r.status != internal::SearchStatus::kLimit || r.reason != internal::kBudgetSpent) break;
+    if (r.status != internal::SearchStatus::kLimit || r.stop != internal::StopReason::kLpBudget) break;
     if (round + 1 == kRoundsBeforeFallbacks) {
       if (std::optional<internal::SearchResult> done = fallbacks(problem, limits, accept, sc.robot.vmax, counts)) {
         r = std::move(*done);
@@ -254,7 +252,7 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
       break;
     case internal::SearchStatus::kLimit:
       out.status = PlanStatus::kFailed;
-      out.reason = r.reason;
+      out.reason = internal::describe(r.stop);
       break;
   }
   return out;

@@ -52,7 +52,7 @@ std::chrono::steady_clock::time_point inAMinute() {
 
 internal::LatticeLimits unlimited() {
   internal::LatticeLimits l;
-  l.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  l.budget.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
   return l;
 }
 
@@ -234,18 +234,19 @@ TEST(CellSearch, ImprovesOnAnIncumbentOrReturnsNoPlan) {
   sc.robot.vmax = 1.5;  // the plan: 4.00 s
   const internal::Problem p = problemOf(sc);
   internal::SearchLimits limits;
-  limits.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  limits.budget.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  internal::SearchStrategy strategy;
   auto accept = [&](const std::vector<VecX>& z) { return checkTrajectory(sc, toTrajectory(z)).valid; };
 
-  limits.incumbent = 4.5;
-  const internal::SearchResult better = internal::searchCells(p, limits, accept);
+  strategy.incumbent = 4.5;
+  const internal::SearchResult better = internal::searchCells(p, limits, strategy, accept);
   ASSERT_EQ(better.status, internal::SearchStatus::kFound);
   ASSERT_FALSE(better.points.empty());
   EXPECT_LT(better.value, 4.5);
   EXPECT_NEAR(better.points.back()[2], better.value, 1e-9);
 
-  limits.incumbent = 3.9;  // below the 4 s optimum (goal uncovered at t = 4 s)
-  const internal::SearchResult none = internal::searchCells(p, limits, accept);
+  strategy.incumbent = 3.9;  // below the 4 s optimum (goal uncovered at t = 4 s)
+  const internal::SearchResult none = internal::searchCells(p, limits, strategy, accept);
   EXPECT_EQ(none.status, internal::SearchStatus::kFound);
   EXPECT_TRUE(none.points.empty());
 }

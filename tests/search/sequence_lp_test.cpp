@@ -1,5 +1,5 @@
 // The properties of the sequence LP that let the cell search do without
-// the LP of a move at a transition point (cell_search.cpp, extendedCell()
+// the LP of a move at a transition point (cell_search.cpp, CellSearch::extendedCell()
 // and pushSlid()): when the new face keeps the parent's last waypoint z_k
 // off too, the child's LP has the parent's value, attained by z_(k+1) = z_k
 // and by the farthest point of the parent's relaxed last segment inside

@@ -3,26 +3,29 @@
 // sequence so that no greedy waypoint choice ever loses a solution.
 #pragma once
 
-#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "search/budget.h"
 #include "search/problem.h"
 #include "search/sequence_lp.h"
 
 namespace stplan::planner::internal {
 
+/// When a search must stop.
 struct SearchLimits {
-  std::chrono::steady_clock::time_point deadline;
-  long node_limit = 0;
-  std::function<bool()> should_stop;
-  /// LPs allowed before a first plan (0: no limit); then kBudgetSpent. LPs
-  /// rather than expansions: an expansion that widens to every face of
+  Budget budget;
+  /// LPs allowed before a first plan (0: no limit); then StopReason::kLpBudget.
+  /// LPs rather than expansions: an expansion that widens to every face of
   /// every piece costs a hundred times the usual. A child made without an
   /// LP at a transition point counts as one.
   long first_plan_budget = 0;
-  /// The first round's keys g + w h; and among equal keys, newest first.
+};
+
+/// How a search looks for its first plan.
+struct SearchStrategy {
+  /// The first phase's keys g + w h; and among equal keys, newest first.
   double greedy_weight = 3.0;
   bool newest_first = false;
   /// Cells from where a node ends: each piece by the face its last waypoint
@@ -38,12 +41,10 @@ struct SearchLimits {
 
 enum class SearchStatus { kFound, kExhausted, kLimit };
 
-/// SearchResult::reason when SearchLimits::first_plan_budget stopped it.
-inline constexpr const char* kBudgetSpent = "expansion budget spent";
-
 struct SearchResult {
   SearchStatus status = SearchStatus::kExhausted;
-  std::string reason;           ///< for kLimit: which limit
+  StopReason stop = StopReason::kNone;  ///< for kLimit: which limit
+  std::string reason;                   ///< for kExhausted: why no plan exists
   std::vector<VecX> points;     ///< space-time points z_0 (start), ..., (goal, T)
   double value = 0.0;           ///< the LP objective of the plan
   double root_bound = 0.0;      ///< the start cell's key: a lower bound on the objective
@@ -57,7 +58,7 @@ struct SearchResult {
 /// Searches for a cell sequence from the start to the goal. `accept`
 /// judges a complete candidate (the exact checker); a rejected candidate
 /// is dropped and the search goes on.
-SearchResult searchCells(const Problem& problem, const SearchLimits& limits,
+SearchResult searchCells(const Problem& problem, const SearchLimits& limits, const SearchStrategy& strategy,
                          const std::function<bool(const std::vector<VecX>&)>& accept);
 
 }  // namespace stplan::planner::internal

@@ -130,10 +130,7 @@ class Lattice {
   }
 
  private:
-  bool stop() const {
-    if (std::chrono::steady_clock::now() > limits_.deadline) return true;
-    return limits_.should_stop && limits_.should_stop();
-  }
+  bool stop() const { return limits_.budget.timeUp() || limits_.budget.interrupted(); }
 
   VecX point(const State& s) const {
     VecX z(d_ + 1);

@@ -8,17 +8,15 @@
 // space-time point).
 #pragma once
 
-#include <chrono>
-#include <functional>
 #include <vector>
 
+#include "search/budget.h"
 #include "search/problem.h"
 
 namespace stplan::planner::internal {
 
 struct LatticeLimits {
-  std::chrono::steady_clock::time_point deadline;
-  std::function<bool()> should_stop;
+  Budget budget;  ///< its deadline and should_stop (expansions are not counted)
   long max_states = 2'000'000;  ///< lattice states stored before giving up
 };
 

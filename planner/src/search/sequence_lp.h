@@ -4,24 +4,11 @@
 // generated lazily: solve with a few, add every violated one, re-solve.
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
-#include "search/problem.h"
+#include "search/cell.h"
 
 namespace stplan::planner::internal {
-
-/// One S-cell: the chosen face of every obstacle piece.
-using Cell = std::vector<std::uint16_t>;
-
-/// The row "point `point` is outside piece `piece` by face `face`".
-/// point 1..k are the waypoints, k + 1 the goal point.
-struct FaceRow {
-  int point = 0;
-  int piece = 0;
-  std::uint16_t face = 0;
-  bool operator==(const FaceRow&) const = default;
-};
 
 struct SequenceLp {
   bool feasible = false;
@@ -39,13 +26,5 @@ struct SequenceLp {
 /// distance objectives the value counts the length from `from` only.
 SequenceLp solveSequenceLp(const Problem& problem, const VecX& from, const std::vector<const Cell*>& cells,
                            const std::vector<FaceRow>& hints, bool goal_in_last);
-
-/// Value of face f of piece j at space-time point z (>= 0: outside the piece).
-inline double faceValue(const Problem& p, int piece, int face, const VecX& z) {
-  return p.pieces[piece].faces[face].eval(z);
-}
-
-/// Tolerance (m) below zero at which a face row counts as violated.
-inline constexpr double kRowTolerance = 1e-10;
 
 }  // namespace stplan::planner::internal
