@@ -14,11 +14,24 @@ option(STPLAN_BUILD_TESTS "Build the test suite" ON)
 option(STPLAN_BUILD_BENCH "Build the benchmarks" ON)
 option(STPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
 
+option(STPLAN_WERROR "Treat compiler warnings as errors (CI)" OFF)
+
 if(STPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(STPLAN_CHECK_INVARIANTS)  # STPLAN_ASSERT (stplan/planner/assert.h)
 endif()
 add_compile_options(-Wall -Wextra)
+if(STPLAN_WERROR)
+  # Left as warnings: GCC 12's false positives inside std::string
+  # (-Wrestrict, GCC bug 105329) and in Eigen's fixed-capacity vectors
+  # (-Wmaybe-uninitialized on the unused tail of their storage).
+  add_compile_options(-Werror -Wno-error=restrict -Wno-error=maybe-uninitialized)
+endif()
+# The same bytes on every machine: no fused multiply-adds, whose rounding
+# differs from a multiply and an add (compilers contract them where the CPU
+# has them, e.g. with -march=native or on aarch64).
+add_compile_options(-ffp-contract=off)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

@@ -9,6 +9,7 @@ endif()
 set(STPLAN_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 foreach(lib stplan_geometry stplan_lp stplan_planner stplan_io)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${STPLAN_FUZZ_SAN} -g)
+  target_compile_definitions(${lib} PRIVATE STPLAN_CHECK_INVARIANTS)  # STPLAN_ASSERT
 endforeach()
 
 set(STPLAN_FUZZ_TARGETS fuzz_scenario fuzz_plan fuzz_check fuzz_planner)
