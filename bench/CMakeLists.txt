@@ -25,3 +25,10 @@ add_executable(quality_bench quality_bench.cpp)
 target_link_libraries(quality_bench PRIVATE stplan_planner stplan_fields stplan_io)
 # The static shortest-path bound is internal to planner/src.
 target_include_directories(quality_bench PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+# Start-up of the executable: `stplan --version` and `stplan plan` on
+# figure4, whole processes (wall time, peak RSS).
+add_executable(startup_bench startup_bench.cpp)
+target_compile_definitions(startup_bench PRIVATE STPLAN_BINARY="$<TARGET_FILE:stplan>"
+                                                 STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(startup_bench stplan)

@@ -37,7 +37,7 @@
 
 #include "search/static_bound.h"
 #include "stplan/planner/checker.h"
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 #include "stplan/planner/planner.h"
 
 using namespace stplan;
@@ -106,7 +106,7 @@ bool valid(const planner::Scenario& sc, const planner::Plan& p) {
 // A random field in which about half of the obstacles never move (at their
 // time-0 position, kept off the goal as the generator keeps the resting ones).
 planner::Scenario qualityField(std::uint64_t seed, int obstacles, double radius) {
-  planner::FieldOptions f;
+  fields::FieldOptions f;
   // Another field (start, goal and all) for every count and robot.
   f.seed = seed * 1000 + static_cast<std::uint64_t>(obstacles) * 10 + (radius > 0.0 ? 1 : 0);
   f.obstacles = obstacles;
@@ -117,7 +117,7 @@ planner::Scenario qualityField(std::uint64_t seed, int obstacles, double radius)
   f.min_size = 0.6;  // larger than the generator's default: static ones in the way
   f.max_size = 2.2;
   f.radius = radius;
-  planner::Scenario sc = planner::generateField(f);
+  planner::Scenario sc = fields::generateField(f);
   Rng rng(f.seed);
   std::vector<planner::Obstacle> kept;
   for (planner::Obstacle& ob : sc.obstacles) {
@@ -453,9 +453,9 @@ int main(int argc, char** argv) {
   }
   {
     // Warm-up (page faults, the allocator's first growth), not measured.
-    planner::FieldOptions warm;
+    fields::FieldOptions warm;
     warm.obstacles = 20;
-    for (int i = 0; i < 5; ++i) planner::plan(planner::generateField(warm));
+    for (int i = 0; i < 5; ++i) planner::plan(fields::generateField(warm));
   }
   if (suite == "all" || suite == "quality") qualitySuite(s);
   if (suite == "all" || suite == "maze") mazeSuite(s);

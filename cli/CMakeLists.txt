@@ -16,7 +16,7 @@ add_executable(stplan
   frame_progress.cpp
 )
 target_link_libraries(stplan PRIVATE
-  stplan_planner stplan_io stplan_fields stplan_sim stplan_render stplan_stress CLI11::CLI11)
+  stplan_planner stplan_io stplan_fields stplan_sim stplan_render stplan_stress stplan_figure4 CLI11::CLI11)
 target_compile_definitions(stplan PRIVATE STPLAN_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(cmd_figure4.cpp PROPERTIES
   COMPILE_DEFINITIONS STPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

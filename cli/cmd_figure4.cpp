@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.h"
 #include "frame_progress.h"
@@ -17,11 +18,12 @@
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
 #include "stplan/planner/planner.h"
-#include "stplan/render/figure4.h"
+#include "stplan/figure4/figure.h"
 #include "stplan/render/png.h"
 #include "stplan/render/video.h"
 #include "stplan/sim/replay.h"
 #include "stplan/sim/report_json.h"
+#include "stplan/sim/verification.h"
 
 namespace stplan::cli {
 namespace {
@@ -128,10 +130,12 @@ Action addFigure4Command(CLI::App& app) {
       r.plan = planner::plan(scenario, options);
       r.effective = planner::applyOverrides(scenario, options);
       if (r.plan.status == planner::PlanStatus::kSolved) {
-        r.check = planner::checkTrajectory(r.effective, r.plan.trajectory);
-        sim::ReplayOptions replay;
-        replay.should_stop = stopRequested;
-        r.replay = sim::replayTrajectory(r.effective, r.plan.trajectory, replay);
+        sim::VerifyOptions verify;
+        verify.replay.should_stop = stopRequested;
+        sim::Verification v = sim::verifyTrajectory(r.effective, r.plan.trajectory, verify);
+        if (!v.replay_error.empty()) throw std::runtime_error("Box2D replay: " + v.replay_error);
+        r.check = std::move(v.exact);
+        r.replay = std::move(v.replay);
       }
       runs.push_back(std::move(r));
     }
@@ -140,7 +144,7 @@ Action addFigure4Command(CLI::App& app) {
 
     const auto planned = std::chrono::steady_clock::now();
     const std::filesystem::path dir(args->output);
-    std::vector<render::Figure4Robot> robots;
+    std::vector<figure4::Robot> robots;
     for (const Run& r : runs) {
       const std::string tag = speedTag(r.vmax);
       io::writeFileAtomic((dir / ("plan_" + tag + ".json")).string(), io::planToJson(r.plan));
@@ -153,11 +157,11 @@ Action addFigure4Command(CLI::App& app) {
     }
 
     render::Renderer renderer;
-    const std::vector<render::RobotTrack> tracks = render::figure4Tracks(robots);
-    render::Figure4Options options;
+    const std::vector<render::RobotTrack> tracks = figure4::tracks(robots);
+    figure4::Options options;
     options.panel_px = args->panel_px;
     options.notes = captionNotes(runs);
-    const render::Figure4Images images = render::renderFigure4(renderer, scenario, tracks, options);
+    const figure4::Images images = figure4::renderFigure(renderer, scenario, tracks, options);
     if (stopRequested()) return reportStop("figure4", "wrote the plans and reports, not the figure");
     for (std::size_t i = 0; i < images.panels.size(); ++i) {
       render::writePng((dir / ("panel_" + images.panel_names[i] + ".png")).string(), images.panels[i]);

@@ -16,7 +16,7 @@
 #include "option_checks.h"
 #include "stop_signals.h"
 #include "stplan/io/io.h"
-#include "stplan/render/figure4.h"
+#include "stplan/render/motion.h"
 #include "stplan/render/plan_tracks.h"
 #include "stplan/render/png.h"
 #include "stplan/render/renderer.h"

@@ -21,6 +21,7 @@
 #include "stplan/sim/replay.h"
 #include "stplan/sim/report_json.h"
 #include "stplan/sim/skin_note.h"
+#include "stplan/sim/verification.h"
 
 namespace stplan::cli {
 
@@ -30,13 +31,6 @@ struct Outcome {
   sim::JUnitCase test_case;
   std::string summary;  // one line for the terminal
 };
-
-std::string contactLine(const sim::ContactEvent& c) {
-  std::ostringstream s;
-  s << "contact with obstacle " << c.id << " at t = " << c.t << " s, robot at (" << c.position[0] << ", "
-    << c.position[1] << ")";
-  return s.str();
-}
 
 std::string joined(const std::vector<std::string>& lines) {
   std::string text;
@@ -73,7 +67,11 @@ Outcome runOne(const std::string& stem, const planner::Scenario& sc, const plann
     return o;
   }
   const planner::Scenario effective = planner::applyOverrides(sc, popt);
-  const planner::CheckReport exact = planner::checkTrajectory(effective, plan.trajectory);
+  sim::VerifyOptions vopt;
+  vopt.replay = ropt;
+  vopt.replay_invalid = false;
+  const sim::Verification v = sim::verifyTrajectory(effective, plan.trajectory, vopt);
+  const planner::CheckReport& exact = v.exact;
   write(".check.json", io::checkReportToJson(effective, exact));
   if (!exact.valid) {
     fail(o, "invalid", "exact check: " + (exact.problems.empty() ? std::string("invalid") : exact.problems.front()),
@@ -90,20 +88,18 @@ Outcome runOne(const std::string& stem, const planner::Scenario& sc, const plann
     o.test_case.time_s = elapsed();
     return o;
   }
-  sim::ReplayReport replay;
-  try {
-    replay = sim::replayTrajectory(effective, plan.trajectory, ropt);
-  } catch (const std::invalid_argument& e) {  // e.g. too many steps for --dt
-    fail(o, "error", std::string("Box2D replay: ") + e.what(), e.what());
+  if (!v.replay) {  // e.g. too many steps for --dt
+    fail(o, "error", "Box2D replay: " + v.replay_error, v.replay_error);
     o.test_case.time_s = elapsed();
     return o;
   }
+  const sim::ReplayReport& replay = *v.replay;
   write(".replay.json", sim::replayReportToJson(effective, replay));
   o.test_case.time_s = elapsed();
   if (!replay.valid) {
     const std::string first = replay.contacts.empty()
                                   ? (replay.problems.empty() ? std::string("invalid") : replay.problems.front())
-                                  : contactLine(replay.contacts.front());
+                                  : sim::describe(replay.contacts.front());
     const std::string note = sim::skinNote(replay, exact);
     fail(o, replay.collision_free ? "invalid" : "collision",
          "Box2D replay: " + first + (note.empty() ? "" : " (" + note + ")"), joined(replay.problems));

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "commands.h"
 #include "option_checks.h"
@@ -17,19 +16,14 @@
 #include "stplan/sim/replay.h"
 #include "stplan/sim/report_json.h"
 #include "stplan/sim/skin_note.h"
+#include "stplan/sim/verification.h"
 
 namespace stplan::cli {
 
 namespace {
 
 std::string firstFailure(const sim::ReplayReport& r) {
-  if (!r.contacts.empty()) {
-    const sim::ContactEvent& c = r.contacts.front();
-    std::ostringstream s;
-    s << "contact with obstacle " << c.id << " at t = " << c.t << " s, robot at (" << c.position[0] << ", "
-      << c.position[1] << ")";
-    return s.str();
-  }
+  if (!r.contacts.empty()) return sim::describe(r.contacts.front());
   return r.problems.empty() ? std::string("invalid") : r.problems.front();
 }
 

@@ -22,7 +22,7 @@ pybind11_add_module(stplan_python MODULE
   src/render.cpp
   src/generate.cpp
   src/stress.cpp)
-target_link_libraries(stplan_python PRIVATE stplan::planner stplan::io stplan::sim stplan::render stplan::stress)
+target_link_libraries(stplan_python PRIVATE stplan::planner stplan::io stplan::fields stplan::sim stplan::render stplan::stress)
 set(STPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/stplan)
 set_target_properties(stplan_python PROPERTIES
   OUTPUT_NAME _core

@@ -10,7 +10,7 @@ add_library(stplan_render
   src/scene2d.cpp
   src/scene3d.cpp
   src/renderer.cpp
-  src/figure4.cpp
+  src/motion.cpp
   src/video.cpp
 )
 add_library(stplan::render ALIAS stplan_render)

@@ -3,10 +3,10 @@ add_library(stplan_sim
   src/obstacle_shape.cpp
   src/point_distance.cpp
   src/sweep.cpp
-  src/kinematic_checks.cpp
   src/step_clock.cpp
   src/replay_world.cpp
   src/replay.cpp
+  src/verification.cpp
   src/replay_range.cpp  # positions Box2D floats can hold
   src/skin_note.cpp
   src/report_json.cpp

@@ -75,8 +75,8 @@ add_dependencies(test_hardening_cli stplan)
 # sim/: the Box2D replay.
 stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
-          sim/agreement_test.cpp sim/report_test.cpp
-  LIBS stplan_sim stplan_planner stplan_io nlohmann_json::nlohmann_json)
+          sim/agreement_test.cpp sim/report_test.cpp sim/pinned_output_test.cpp
+  LIBS stplan_sim stplan_planner stplan_fields stplan_io nlohmann_json::nlohmann_json)
 stplan_test(test_sim_cli
   SOURCES sim/sim_cli_test.cpp
   LIBS stplan_planner stplan_io)
@@ -85,7 +85,7 @@ add_dependencies(test_sim_cli stplan)
 # render/: OSMesa frames, PNG, video and Figure 4.
 stplan_test(test_render
   SOURCES render/render_test.cpp render/png_video_test.cpp render/figure4_test.cpp
-  LIBS stplan_render stplan_planner stplan_io)
+  LIBS stplan_render stplan_figure4 stplan_planner stplan_io)
 stplan_test(test_render_cli
   SOURCES render/render_cli_test.cpp
   LIBS stplan_render stplan_planner stplan_io)
@@ -132,3 +132,10 @@ add_test(NAME stress_slurm
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/stress_slurm_test.sh $<TARGET_FILE:stplan>)
 set_tests_properties(stress_slurm PROPERTIES
   LABELS "slurm;no_sanitizer" SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2)
+
+# The installed CMake package: a planner-only consumer needs no Box2D,
+# FreeType or libpng (components). Builds a program, so not in the sanitizer
+# pass.
+add_test(NAME Package.PlannerOnlyConsumerNeedsNoSimOrRender
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Package.PlannerOnlyConsumerNeedsNoSimOrRender PROPERTIES LABELS no_sanitizer TIMEOUT 600)

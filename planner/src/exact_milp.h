@@ -1,5 +1,5 @@
-// The certified optimum (issue 7; ../shared/algorithm.md section 5, last
-// bullet): the globally optimal minimum-time trajectory with exactly K
+// The certified optimum (`stplan plan --exact K`, docs/planner.md): the
+// globally optimal minimum-time trajectory with exactly K
 // space-time segments, as a mixed-integer program over all face choices,
 // solved with COIN-OR Cbc. This file and exact_milp.cpp are the only Cbc users.
 #pragma once
@@ -25,7 +25,7 @@ namespace stplan::planner::internal {
 /// the workspace box; t_goal_min <= T <= horizon; minimise T. A segment
 /// whose endpoints are outside the same face lies in that half-space, so it
 /// misses the piece: every solution is collision-free (the S-cell argument
-/// of algorithm.md section 2); the optimum is over all face choices, not one
+/// of the paper, section 3); the optimum is over all face choices, not one
 /// cell sequence.
 ///
 /// Stats beyond plan()'s: exact_segments, exact_proved (1/0), mip_gap,

@@ -1,5 +1,5 @@
-// A lower bound on the arrival time of every valid min-time plan (issue 7,
-// "Certified optimum"): stats.lower_bound and stats.optimality_gap.
+// A lower bound on the arrival time of every valid min-time plan:
+// stats.lower_bound and stats.optimality_gap.
 #pragma once
 
 #include "stplan/planner/scenario.h"

@@ -11,7 +11,7 @@
 #include "interrupt.h"
 #include "native.h"
 #include "stplan/io/io.h"
-#include "stplan/render/figure4.h"  // frameTimes, renderMotionFrame
+#include "stplan/render/motion.h"
 #include "stplan/render/plan_tracks.h"
 #include "stplan/render/renderer.h"
 #include "stplan/render/video.h"

@@ -9,12 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kinematic_checks.h"
 #include "obstacle_shape.h"
 #include "point_distance.h"
 #include "replay_world.h"
 #include "step_clock.h"
 #include "stplan/planner/checker.h"
+#include "stplan/sim/verification.h"
 #include "sweep.h"
 
 namespace stplan::sim {
@@ -136,7 +136,18 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
   r.dt = opt.dt;
   const double radius = sc.robot.radius;
   r.sensor_radius = radius > 0.0 ? radius : kPointRobotSensorRadius;
-  if (!internal::checkKinematics(sc, tr, r)) {
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    if (tr[i].x.size() != 2) throw std::invalid_argument("trajectory[" + std::to_string(i) + "]: needs 2 coordinates");
+  }
+  planner::KinematicChecks k = planner::checkKinematics(sc, tr);
+  r.time_ok = k.time_ok;
+  r.speed_ok = k.speed_ok;
+  r.workspace_ok = k.workspace_ok;
+  r.starts_at_start = k.starts_at_start;
+  r.reaches_goal = k.reaches_goal;
+  r.objective_ok = k.objective_ok;
+  r.problems = std::move(k.problems);
+  if (!k.monotone) {
     r.problems.push_back("trajectory: not replayed (time runs backwards)");
     return r;
   }
@@ -298,8 +309,7 @@ ReplayReport replayTrajectory(const planner::Scenario& sc, const planner::Trajec
   for (const ContactEvent& e : r.events) {
     if (!e.begin) continue;
     r.contacts.push_back(e);
-    r.problems.push_back("contact with obstacle " + e.id + " at t = " + num(e.t) + " s, robot at (" +
-                         num(e.position[0]) + ", " + num(e.position[1]) + ") [" + toString(e.source) + "]");
+    r.problems.push_back(describe(e));
   }
   r.collision_free = r.contacts.empty();
   r.safe_at_goal = !in_contact_at_goal;

@@ -23,7 +23,7 @@ std::string commandScript(const StressOptions& options, const ScenarioResult& r)
   std::ostringstream s;
   s << "#!/bin/sh\n"
     << "# Scenario " << r.index << " of a stress run: seed " << r.seed << ", " << r.obstacles << " obstacles.\n"
-    << "# Listed as: " << toString(r.failure()) << " (plan " << r.status << ", exact " << toString(r.exact)
+    << "# Listed as: " << toString(r.failure()) << " (plan " << planner::toString(r.status) << ", exact " << toString(r.exact)
     << ", replay " << toString(r.replay) << ")\n";
   if (!r.problem.empty()) s << "# " << oneLine(r.problem) << "\n";
   if (!r.reason.empty()) s << "# planner: " << oneLine(r.reason) << "\n";

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "stplan/io/io.h"
@@ -11,6 +10,7 @@
 #include "stplan/planner/planner.h"
 #include "stplan/sim/replay.h"
 #include "stplan/sim/report_json.h"
+#include "stplan/sim/verification.h"
 
 namespace stplan::stress {
 
@@ -34,13 +34,6 @@ Verdict verdictOf(const Report& r) {
   return r.collision_free ? Verdict::kInvalid : Verdict::kCollision;
 }
 
-std::string contactLine(const sim::ContactEvent& c) {
-  std::ostringstream s;
-  s << "replay: contact with obstacle " << c.id << " at t = " << c.t << " s, robot at (" << c.position[0] << ", "
-    << c.position[1] << ")";
-  return s.str();
-}
-
 }  // namespace
 
 ScenarioOutcome runScenario(const StressOptions& options, long index, const std::function<bool()>& stop) {
@@ -60,7 +53,7 @@ ScenarioOutcome runScenario(const StressOptions& options, long index, const std:
   out.plan = planner::plan(out.scenario, popt);
   r.plan_seconds = secondsSince(t0);
   const planner::Plan& plan = out.plan;
-  r.status = planner::toString(plan.status);
+  r.status = plan.status;
   r.reason = plan.reason;
   r.nodes_expanded = stat(plan, "nodes_expanded").value_or(0.0);
   r.lps_solved = stat(plan, "lps_solved").value_or(0.0);
@@ -75,19 +68,16 @@ ScenarioOutcome runScenario(const StressOptions& options, long index, const std:
 
   // The planner already accepted its plan with the same checker; checking
   // again here is the point: a stress run trusts no stage's own claim.
-  t0 = Clock::now();
-  const planner::CheckReport exact = planner::checkTrajectory(out.scenario, plan.trajectory);
-  r.check_seconds = secondsSince(t0);
-  r.exact = verdictOf(exact);
-  if (std::isfinite(exact.min_clearance)) r.exact_min_clearance = exact.min_clearance;
-  out.check_json = io::checkReportToJson(out.scenario, exact);
-  if (!exact.problems.empty()) r.problem = "exact: " + exact.problems.front();
-
-  t0 = Clock::now();
-  try {
-    sim::ReplayOptions ropt;
-    ropt.dt = options.dt;
-    const sim::ReplayReport replay = sim::replayTrajectory(out.scenario, plan.trajectory, ropt);
+  sim::VerifyOptions vopt;
+  vopt.replay.dt = options.dt;
+  const sim::Verification v = sim::verifyTrajectory(out.scenario, plan.trajectory, vopt);
+  r.check_seconds = v.exact_seconds;
+  r.exact = verdictOf(v.exact);
+  if (std::isfinite(v.exact.min_clearance)) r.exact_min_clearance = v.exact.min_clearance;
+  out.check_json = io::checkReportToJson(out.scenario, v.exact);
+  r.problem = v.firstProblem();
+  if (v.replay) {
+    const sim::ReplayReport& replay = *v.replay;
     r.replay = verdictOf(replay);
     r.replay_steps = replay.steps;
     if (std::isfinite(replay.min_clearance)) r.replay_min_clearance = replay.min_clearance;
@@ -95,15 +85,10 @@ ScenarioOutcome runScenario(const StressOptions& options, long index, const std:
       r.in_band = *r.exact_min_clearance >= replay.band.lower && *r.exact_min_clearance <= replay.band.upper;
     }
     out.replay_json = sim::replayReportToJson(out.scenario, replay);
-    if (r.problem.empty()) {
-      if (!replay.contacts.empty()) r.problem = contactLine(replay.contacts.front());
-      else if (!replay.problems.empty()) r.problem = "replay: " + replay.problems.front();
-    }
-  } catch (const std::exception& e) {  // e.g. more steps than max_steps at this dt
+  } else {  // e.g. more steps than max_steps at this dt
     r.replay = Verdict::kError;
-    if (r.problem.empty()) r.problem = std::string("replay: ") + e.what();
   }
-  r.replay_seconds = secondsSince(t0);
+  r.replay_seconds = v.replay_seconds;
   return out;
 }
 

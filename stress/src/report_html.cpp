@@ -67,7 +67,7 @@ void failureTable(std::ostringstream& h, const Summary& s, const std::vector<Sce
     const std::string problem = !r.problem.empty() ? r.problem : r.reason;
     h << "<tr" << (r.fatal() ? " class=\"fatal\"" : "") << "><td>" << r.index << "</td><td>" << r.seed
       << "</td><td>" << r.obstacles << "</td><td class=\"text\">" << toString(r.failure())
-      << "</td><td class=\"text\">" << htmlEscape(r.status) << "</td><td class=\"text\">" << toString(r.exact)
+      << "</td><td class=\"text\">" << htmlEscape(planner::toString(r.status)) << "</td><td class=\"text\">" << toString(r.exact)
       << "</td><td class=\"text\">" << toString(r.replay) << "</td><td>"
       << (r.exact_min_clearance ? fixed(*r.exact_min_clearance, 6) : std::string("&ndash;"))
       << "</td><td class=\"text\">" << htmlEscape(problem) << "</td><td class=\"text\"><a href=\"" << folder

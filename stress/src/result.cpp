@@ -57,7 +57,7 @@ FailureKind ScenarioResult::failure() const {
   if (exact == Verdict::kCollision || replay == Verdict::kCollision) return FailureKind::kCollision;
   if (exact == Verdict::kError || replay == Verdict::kError) return FailureKind::kError;
   if (exact == Verdict::kInvalid || replay == Verdict::kInvalid) return FailureKind::kInvalid;
-  if (status == "failed") return FailureKind::kNoPlan;
+  if (status == planner::PlanStatus::kFailed) return FailureKind::kNoPlan;
   return FailureKind::kNone;
 }
 
@@ -73,7 +73,7 @@ std::string resultToJsonLine(const ScenarioResult& r) {
   j["index"] = r.index;
   j["seed"] = r.seed;
   j["obstacles"] = r.obstacles;
-  j["status"] = r.status;
+  j["status"] = planner::toString(r.status);
   j["arrival_time"] = optional(r.arrival_time);
   j["lower_bound"] = optional(r.lower_bound);
   j["gap"] = optional(r.gap);
@@ -137,10 +137,11 @@ ScenarioResult parseResultLine(const std::string& line, const std::string& where
   }
   r.seed = seed.get<std::uint64_t>();
   r.obstacles = static_cast<int>(integer("obstacles"));
-  r.status = text("status");
-  if (r.status != "solved" && r.status != "infeasible" && r.status != "failed") {
-    throw io::InputError(where + ": status: expected solved, infeasible or failed");
-  }
+  const std::string status = text("status");
+  if (status == "solved") r.status = planner::PlanStatus::kSolved;
+  else if (status == "infeasible") r.status = planner::PlanStatus::kInfeasible;
+  else if (status == "failed") r.status = planner::PlanStatus::kFailed;
+  else throw io::InputError(where + ": status: expected solved, infeasible or failed");
   r.arrival_time = maybe("arrival_time");
   r.lower_bound = maybe("lower_bound");
   r.gap = maybe("gap");

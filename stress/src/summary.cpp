@@ -92,9 +92,9 @@ SummaryBuilder::SummaryBuilder(double clearance_reach_m) : clearance_reach_m_(cl
 void SummaryBuilder::add(const ScenarioResult& r) {
   Summary& s = s_;
   ++s.done;
-  s.solved += r.status == "solved";
-  s.infeasible += r.status == "infeasible";
-  s.failed += r.status == "failed";
+  s.solved += r.status == planner::PlanStatus::kSolved;
+  s.infeasible += r.status == planner::PlanStatus::kInfeasible;
+  s.failed += r.status == planner::PlanStatus::kFailed;
   const bool exact_hit = r.exact == Verdict::kCollision, replay_hit = r.replay == Verdict::kCollision;
   s.exact_collisions += exact_hit;
   s.replay_collisions += replay_hit;
@@ -116,9 +116,9 @@ void SummaryBuilder::add(const ScenarioResult& r) {
   Group& g = groups_[r.obstacles];
   g.figures.obstacles = r.obstacles;
   ++g.figures.count;
-  g.figures.solved += r.status == "solved";
-  g.figures.infeasible += r.status == "infeasible";
-  g.figures.failed += r.status == "failed";
+  g.figures.solved += r.status == planner::PlanStatus::kSolved;
+  g.figures.infeasible += r.status == planner::PlanStatus::kInfeasible;
+  g.figures.failed += r.status == planner::PlanStatus::kFailed;
   g.figures.fatal += r.fatal();
   g.plan_seconds.push_back(r.plan_seconds);
 }

@@ -130,7 +130,10 @@ std::vector<fs::path> repositoryFiles() {
   const fs::path root(STPLAN_SOURCE_DIR);
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
     const std::string name = it->path().filename().string();
-    if (it->is_directory() && (name == ".git" || name.rfind("build", 0) == 0 || name == "out")) {
+    // Generated, never tracked: build trees, git's own folder, Python's caches.
+    const bool generated = name == ".git" || name.rfind("build", 0) == 0 || name == "out" ||
+                           name == "__pycache__" || name == ".pytest_cache" || name.ends_with(".egg-info");
+    if (it->is_directory() && generated) {
       it.disable_recursion_pending();
       continue;
     }
@@ -143,15 +146,8 @@ TEST(Docs, NothingPointsOutsideTheRepository) {
   // Spelled in pieces so that this file does not match itself.
   const std::string shared = std::string("..") + "/shared";
   const std::string work = std::string("/work") + "/";
-  // planner/src and planner/include still name ../shared/algorithm.md in
-  // three comments: their owner is changing them (the planner's layout
-  // is being reorganised), so they are left out here for now.
-  const std::string skip_src = (fs::path(STPLAN_SOURCE_DIR) / "planner" / "src").string();
-  const std::string skip_inc = (fs::path(STPLAN_SOURCE_DIR) / "planner" / "include").string();
   int checked = 0;
   for (const fs::path& f : repositoryFiles()) {
-    const std::string p = f.string();
-    if (p.rfind(skip_src, 0) == 0 || p.rfind(skip_inc, 0) == 0) continue;
     const std::string text = slurp(f);
     ++checked;
     EXPECT_EQ(text.find(shared), std::string::npos) << f;

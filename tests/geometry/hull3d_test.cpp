@@ -582,7 +582,7 @@ TEST(PolytopeHull, FixesOfTheFormerCode) {
   const Outcome got = quick(place(pts, 1.0, Vec3::Zero()));
   ASSERT_TRUE(got.hull.has_value()) << got.error;
   EXPECT_EQ(checkProperties(place(pts, 1.0, Vec3::Zero()), *got.hull), "");
-  for (const Face& f : got.hull->faces) EXPECT_EQ(f.loop.size(), 4u);
+  for (const Face& f : got.hull->faces) { EXPECT_EQ(f.loop.size(), 4u); }
 }
 
 TEST(PolytopeHull, LargeSetsAreValidHulls) {

@@ -96,8 +96,8 @@ TEST(TolerancePropertyTest, VerdictFlipsOnlyInsideTheBand) {
       const CheckReport r = verdict(c, pass(c, moved));
       SCOPED_TRACE("trial " + std::to_string(trial) + ", d = " + std::to_string(moved / tol) + " tol");
       EXPECT_TRUE(r.speed_ok && r.time_ok && r.workspace_ok);
-      if (moved >= -tol + eps) EXPECT_TRUE(r.collision_free) << "flagged outside the band";
-      if (moved <= -tol - eps) EXPECT_FALSE(r.collision_free) << "missed a collision deeper than the band";
+      if (moved >= -tol + eps) { EXPECT_TRUE(r.collision_free) << "flagged outside the band"; }
+      if (moved <= -tol - eps) { EXPECT_FALSE(r.collision_free) << "missed a collision deeper than the band"; }
       // The minimum clearance is the pass's clearance, to rounding.
       EXPECT_NEAR(r.min_clearance, moved, eps);
     }

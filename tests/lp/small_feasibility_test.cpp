@@ -116,7 +116,7 @@ TEST(SmallFeasibility, DegenerateRegionsAgreeWithClp) {
         break;
     }
     expectAgreement(r, unsure, "degenerate", i);
-    if (i % 3 == 1) EXPECT_NE(smallFeasible(r.dim, r.lo, r.hi, r.hs), Feasibility::kInfeasible) << i;
+    if (i % 3 == 1) { EXPECT_NE(smallFeasible(r.dim, r.lo, r.hi, r.hs), Feasibility::kInfeasible) << i; }
   }
   EXPECT_LT(unsure, 150);
 }

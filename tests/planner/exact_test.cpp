@@ -1,4 +1,4 @@
-// The certified optimum (issue 7): `plan --exact K`, the K-segment MILP
+// The certified optimum: `plan --exact K`, the K-segment MILP
 // solved with Cbc, and the lower bound every min-time plan reports.
 #include <gtest/gtest.h>
 
@@ -62,7 +62,7 @@ TEST(Exact, GoesAroundTheWallInTheHandComputedOptimum) {
   EXPECT_EQ(p.trajectory.size(), 4u);
   // Over the top or under the bottom, never through x in (4, 6) below |y| = 4.
   for (const Waypoint& w : p.trajectory) {
-    if (w.x[0] > 4.0 + 1e-6 && w.x[0] < 6.0 - 1e-6) EXPECT_GE(std::abs(w.x[1]), 4.0 - 1e-6);
+    if (w.x[0] > 4.0 + 1e-6 && w.x[0] < 6.0 - 1e-6) { EXPECT_GE(std::abs(w.x[1]), 4.0 - 1e-6); }
   }
 }
 

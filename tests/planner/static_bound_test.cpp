@@ -10,7 +10,7 @@
 #include "search/static_bound.h"
 #include "stplan/io/io.h"
 #include "stplan/planner/checker.h"
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 #include "stplan/planner/planner.h"
 #include "planner/static_fields.h"
 #include "test_util.h"
@@ -230,12 +230,12 @@ TEST(StaticBound, FixedTimeBeforeTheWayRoundIsInfeasible) {
   // start and goal: final_time after the straight line but before the way
   // over the wall. Without the bound the search runs to its time limit
   // (status failed).
-  FieldOptions f;
+  fields::FieldOptions f;
   f.seed = 7;
   f.obstacles = 25;
   f.max_pieces = 3;
   f.speed_ratio = 1.5;
-  Scenario sc = generateField(f);
+  Scenario sc = fields::generateField(f);
   sc.obstacles.push_back({"wall", ShapeKind::kBox, ConvexPolytope::box(vec({5, 4}), vec({0.2, 4})), {}});
   const std::optional<double> way_round = staticArrivalBound(sc);
   ASSERT_TRUE(way_round);

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "stplan/planner/field_generator.h"
+#include "stplan/fields/generator.h"
 #include "stplan/planner/scenario.h"
 
 namespace stplan::test {
@@ -15,7 +15,7 @@ namespace stplan::test {
 // speed; each obstacle made static with probability 1/2 (dropped if it then
 // covers the goal).
 inline planner::Scenario staticField(std::uint64_t seed, int obstacles, double radius, planner::SpeedNorm norm) {
-  planner::FieldOptions f;
+  fields::FieldOptions f;
   f.seed = seed;
   f.obstacles = obstacles;
   f.max_pieces = 3;
@@ -24,7 +24,7 @@ inline planner::Scenario staticField(std::uint64_t seed, int obstacles, double r
   f.min_size = 0.6;
   f.max_size = 2.2;
   f.radius = radius;
-  planner::Scenario sc = planner::generateField(f);
+  planner::Scenario sc = fields::generateField(f);
   std::mt19937_64 rng(seed);
   std::vector<planner::Obstacle> kept;
   for (planner::Obstacle& ob : sc.obstacles) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <tuple>
 
-#include "stplan/render/figure4.h"
+#include "stplan/figure4/figure.h"
 #include "test_util.h"
 
 namespace stplan::test {
@@ -23,14 +23,14 @@ const char* kScene = R"({"format": "stplan-scenario/1", "name": "figure4-like",
      "motion": [{"duration": 6, "velocity": [-0.5, -0.25]}]},
     {"id": "C", "shape": {"type": "box", "center": [0.8, 0.8], "half_extents": [0.4, 0.4]}}]})";
 
-std::vector<render::Figure4Robot> robots() {
+std::vector<figure4::Robot> robots() {
   return {{1.5, traj({{0, 5, 0}, {2, 3, 0.2}, {4, 0, 2}})},
           {1.0, traj({{0, 5, 0}, {3, 3.5, 1.2}, {7, 0, 2}})},
           {0.5, traj({{0, 5, 0}, {8, 4.6, 3.5}, {14, 0, 2}})}};
 }
 
 TEST(Figure4, TracksCarryThePapersMarkers) {
-  const auto tracks = render::figure4Tracks(robots());
+  const auto tracks = figure4::tracks(robots());
   ASSERT_EQ(tracks.size(), 3u);
   EXPECT_EQ(tracks[0].label, "1.5 m/s");
   EXPECT_EQ(tracks[0].color, (render::Rgba{0, 0, 0, 255}));
@@ -43,12 +43,12 @@ TEST(Figure4, TracksCarryThePapersMarkers) {
 
 TEST(Figure4, PanelsFigureAndMarkers) {
   const planner::Scenario scenario = io::parseScenario(kScene);
-  const auto tracks = render::figure4Tracks(robots());
+  const auto tracks = figure4::tracks(robots());
   render::Renderer renderer;
-  render::Figure4Options options;
+  figure4::Options options;
   options.panel_px = 400;
   options.notes = "Hand-made trajectories.";
-  const render::Figure4Images out = render::renderFigure4(renderer, scenario, tracks, options);
+  const figure4::Images out = figure4::renderFigure(renderer, scenario, tracks, options);
   ASSERT_EQ(out.panels.size(), 8u);
   EXPECT_EQ(out.panel_names.front(), "a");
   EXPECT_EQ(out.panel_names.back(), "h");
@@ -97,7 +97,7 @@ TEST(Figure4, PanelsFigureAndMarkers) {
   }
   EXPECT_GT(ink, 2000);
   // Deterministic.
-  EXPECT_EQ(render::renderFigure4(renderer, scenario, tracks, options).figure.pixels, out.figure.pixels);
+  EXPECT_EQ(figure4::renderFigure(renderer, scenario, tracks, options).figure.pixels, out.figure.pixels);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "stplan/render/figure4.h"
+#include "stplan/render/motion.h"
 #include "stplan/render/png.h"
 #include "stplan/render/video.h"
 #include "test_util.h"

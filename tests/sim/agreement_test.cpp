@@ -177,10 +177,10 @@ TEST(ReplayAgreement, MatchesTheExactCheckerOutsideTheBand) {
       ++in_band;
     }
     // The sharp statement: contact exactly below the threshold, up to the slack.
-    if (e < band.threshold - band.slack) EXPECT_FALSE(replay.collision_free) << where;
-    if (e > band.threshold + band.slack) EXPECT_TRUE(replay.collision_free) << where;
+    if (e < band.threshold - band.slack) { EXPECT_FALSE(replay.collision_free) << where; }
+    if (e > band.threshold + band.slack) { EXPECT_TRUE(replay.collision_free) << where; }
     // The replay samples the clearance; it never claims it smaller than it is.
-    if (std::isfinite(e)) EXPECT_GE(replay.min_clearance, e - band.slack) << where;
+    if (std::isfinite(e)) { EXPECT_GE(replay.min_clearance, e - band.slack) << where; }
   }
   std::printf("agreement: %d cases, %d exact collisions, %d clean outside the band, %d in the band\n", kCases,
               exact_collisions, clean_outside, in_band);

@@ -54,8 +54,8 @@ TEST(ReplayPose, PosesEqualTheAnalyticMotionAtEveryStep) {
     EXPECT_LE(worst, 1e-9) << "cull " << cull;
     EXPECT_LE(worst_box2d, std::ldexp(1.0, -24)) << "cull " << cull;  // half a float ulp
     EXPECT_EQ(steps, r.steps);
-    if (!cull) EXPECT_EQ(in_world, steps * 3);
-    if (cull) EXPECT_LT(in_world, steps * 3);
+    if (!cull) { EXPECT_EQ(in_world, steps * 3); }
+    if (cull) { EXPECT_LT(in_world, steps * 3); }
     // Every waypoint and motion switch inside the replay is a step time.
     for (double t : {0.3333333, 0.3333333 + 2.71828, 0.3333333 + 2.71828 + 1e-4, 1.23456, 1.23456 + 3.1, 7.77, 20.0}) {
       EXPECT_TRUE(step_times.count(t) || step_times.count(std::nextafter(t, 0.0)) ||
@@ -65,7 +65,7 @@ TEST(ReplayPose, PosesEqualTheAnalyticMotionAtEveryStep) {
     // No step is longer than dt.
     double prev = -1.0;
     for (double t : step_times) {
-      if (prev >= 0.0) EXPECT_LE(t - prev, opt.dt * (1.0 + 1e-9));
+      if (prev >= 0.0) { EXPECT_LE(t - prev, opt.dt * (1.0 + 1e-9)); }
       prev = t;
     }
   }

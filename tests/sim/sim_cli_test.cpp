@@ -150,7 +150,7 @@ TEST_F(SimCli, AContactWithinTheSkinIsExplained) {
 // Box2D; at 1e20 the replay's verdict was noise) are refused with one line,
 // by validate and by run, and nothing is written.
 TEST_F(SimCli, PositionsTheFloatReplayCannotHoldAreRefused) {
-  for (const std::string& w : {"1e39", "1e300", "1e20", "2e4"}) {
+  for (const std::string w : {"1e39", "1e300", "1e20", "2e4"}) {
     writeText(dir / "far.json", R"({"format": "stplan-scenario/1", "name": "far",
       "workspace": {"min": [0, 0], "max": [)" + w + ", " + w + R"(]}, "robot": {"start": [1, 1], "goal": [5, 1], "vmax": 1},
       "obstacles": [{"shape": {"type": "box", "center": [3, 3], "half_extents": [1, 1]}}]})");

@@ -126,7 +126,7 @@ TEST_F(StressCli, ShardsMergedEqualTheSingleRun) {
   ASSERT_EQ(m.status, 0) << m.output;
   const auto single = resultLines(dir / "all"), merged = resultLines(dir / "merged");
   ASSERT_EQ(merged.size(), single.size());
-  for (std::size_t i = 0; i < single.size(); ++i) EXPECT_EQ(withoutSeconds(single[i]), withoutSeconds(merged[i]));
+  for (std::size_t i = 0; i < single.size(); ++i) { EXPECT_EQ(withoutSeconds(single[i]), withoutSeconds(merged[i])); }
   EXPECT_EQ(withoutSeconds(summaryOf(dir / "all")), withoutSeconds(summaryOf(dir / "merged")));
   EXPECT_EQ(summaryOf(dir / "merged")["shard"], "0/1");
 
@@ -159,7 +159,9 @@ TEST_F(StressCli, GrazingPlansAreListedWithTheirFilesAndFailTheRun) {
     if (line["failure"].is_null()) continue;
     ++listed;
     const fs::path f = dir / ("failures/seed-" + std::to_string(line["seed"].get<long>()));
-    for (const char* file : {"scenario.json", "plan.json", "command.sh"}) EXPECT_TRUE(fs::exists(f / file)) << f / file;
+    for (const char* file : {"scenario.json", "plan.json", "command.sh"}) {
+      EXPECT_TRUE(fs::exists(f / file)) << f / file;
+    }
     if (line["failure"] == "disagreement") {
       EXPECT_TRUE(fs::exists(f / "replay.json"));
       EXPECT_NE(readAll(f / "command.sh").find("stplan stress --count 1 --seed " + std::to_string(line["seed"].get<long>())),
@@ -235,7 +237,7 @@ void expectValidPartialSummary(const fs::path& dir) {
   EXPECT_GE(lines.size(), 3u);
   EXPECT_EQ(s["expected"], 100000);
   EXPECT_EQ(s["solved"].get<long>() + s["infeasible"].get<long>() + s["failed"].get<long>(), s["done"].get<long>());
-  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_LT(lines[i - 1]["index"], lines[i]["index"]);
+  for (std::size_t i = 1; i < lines.size(); ++i) { EXPECT_LT(lines[i - 1]["index"], lines[i]["index"]); }
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   EXPECT_FALSE(fs::exists(dir / "complete.json")) << "an interrupted run is no complete shard";
 }

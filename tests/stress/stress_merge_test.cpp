@@ -102,7 +102,7 @@ TEST_F(StressMerge, ARepeatedShardWithTheSameResultsIsMergedOnce) {
   expectEqualsSingleRun("out");
   std::ifstream lines(dir / "out" / "results.jsonl");
   long n = 0;
-  for (std::string l; std::getline(lines, l);) EXPECT_EQ(json::parse(l)["index"], n++);
+  for (std::string l; std::getline(lines, l);) { EXPECT_EQ(json::parse(l)["index"], n++); }
   EXPECT_EQ(n, 8);
 }
 

@@ -18,7 +18,7 @@ TEST(StressReport, FailureTableShowsFindingsFirstAndCountsTheRest) {
     ScenarioResult r;
     r.index = k;
     r.seed = 10 + static_cast<std::uint64_t>(k);
-    r.status = "failed";
+    r.status = planner::PlanStatus::kFailed;
     r.reason = "node limit";
     all.push_back(r);
   }
@@ -26,7 +26,7 @@ TEST(StressReport, FailureTableShowsFindingsFirstAndCountsTheRest) {
     ScenarioResult r = all.front();
     r.index = k;
     r.seed = 10 + static_cast<std::uint64_t>(k);
-    r.status = "solved";
+    r.status = planner::PlanStatus::kSolved;
     r.exact = Verdict::kValid;
     r.replay = Verdict::kCollision;
     all.push_back(r);
@@ -34,7 +34,7 @@ TEST(StressReport, FailureTableShowsFindingsFirstAndCountsTheRest) {
   for (const ScenarioResult& r : all) rows.add(r);
   const std::vector<ScenarioResult> shown = rows.rows();
   ASSERT_EQ(shown.size(), kReportFailureRows);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(shown[i].index, 1500 + i) << "findings first";
+  for (int i = 0; i < 3; ++i) { EXPECT_EQ(shown[i].index, 1500 + i) << "findings first"; }
   EXPECT_EQ(shown[3].index, 0);
 
   RunInfo info;

@@ -18,7 +18,7 @@ ScenarioResult solved(long index, int obstacles, Verdict exact, Verdict replay, 
   r.index = index;
   r.seed = 100 + static_cast<std::uint64_t>(index);
   r.obstacles = obstacles;
-  r.status = "solved";
+  r.status = planner::PlanStatus::kSolved;
   r.arrival_time = 10.0;
   r.lower_bound = 9.0;
   r.gap = 0.1;
@@ -30,7 +30,7 @@ ScenarioResult solved(long index, int obstacles, Verdict exact, Verdict replay, 
   return r;
 }
 
-ScenarioResult unsolved(long index, int obstacles, const char* status) {
+ScenarioResult unsolved(long index, int obstacles, planner::PlanStatus status) {
   ScenarioResult r;
   r.index = index;
   r.seed = 100 + static_cast<std::uint64_t>(index);
@@ -60,7 +60,9 @@ TEST(StressOptions, ObstacleListsAndRanges) {
 
 TEST(StressOptions, ShardsTakeEveryNthScenarioAndCoverTheRun) {
   EXPECT_EQ(parseShard("1/4"), (Shard{1, 4}));
-  for (const char* bad : {"4/4", "-1/4", "1/0", "1", "a/b", "1/4x"}) EXPECT_THROW(parseShard(bad), io::InputError) << bad;
+  for (const char* bad : {"4/4", "-1/4", "1/0", "1", "a/b", "1/4x"}) {
+    EXPECT_THROW(parseShard(bad), io::InputError) << bad;
+  }
   StressOptions o;
   o.count = 10;
   o.shard = {1, 4};
@@ -95,9 +97,9 @@ TEST(StressResult, FailureKinds) {
   EXPECT_EQ(solved(0, 5, Verdict::kValid, Verdict::kCollision, 0.005, 0).failure(), FailureKind::kDisagreement);
   EXPECT_EQ(solved(0, 5, Verdict::kValid, Verdict::kError, 0.1, 0).failure(), FailureKind::kError);
   EXPECT_EQ(solved(0, 5, Verdict::kInvalid, Verdict::kInvalid, 0.1, 0).failure(), FailureKind::kInvalid);
-  EXPECT_EQ(unsolved(0, 5, "failed").failure(), FailureKind::kNoPlan);
-  EXPECT_FALSE(unsolved(0, 5, "failed").fatal());
-  EXPECT_EQ(unsolved(0, 5, "infeasible").failure(), FailureKind::kNone);
+  EXPECT_EQ(unsolved(0, 5, planner::PlanStatus::kFailed).failure(), FailureKind::kNoPlan);
+  EXPECT_FALSE(unsolved(0, 5, planner::PlanStatus::kFailed).fatal());
+  EXPECT_EQ(unsolved(0, 5, planner::PlanStatus::kInfeasible).failure(), FailureKind::kNone);
 }
 
 TEST(StressResult, JsonLineRoundTrip) {
@@ -121,10 +123,10 @@ TEST(StressSummary, Counts) {
   const std::vector<ScenarioResult> results{
       solved(4, 10, Verdict::kValid, Verdict::kCollision, 0.005, 0.4),  // disagreement
       solved(0, 5, Verdict::kValid, Verdict::kValid, 0.05, 0.1),
-      unsolved(5, 10, "infeasible"),
+      unsolved(5, 10, planner::PlanStatus::kInfeasible),
       solved(2, 5, Verdict::kValid, Verdict::kValid, 0.03, 0.3),
       solved(3, 10, Verdict::kCollision, Verdict::kCollision, -0.2, 0.2),
-      unsolved(6, 10, "failed"),
+      unsolved(6, 10, planner::PlanStatus::kFailed),
       solved(1, 5, Verdict::kValid, Verdict::kError, 0.04, 0.2),
   };
   const Summary s = summarize(results);

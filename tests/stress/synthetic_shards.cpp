@@ -45,13 +45,13 @@ stress::ScenarioResult syntheticResult(const stress::StressOptions& o, long inde
   r.lps_solved = 3 * r.nodes_expanded;
   r.plan_seconds = 1e-4 * r.nodes_expanded * (0.5 + uniform(index, 4));
   if (u < 0.12) {
-    r.status = "infeasible";
+    r.status = planner::PlanStatus::kInfeasible;
     r.reason = "the goal is never free";
   } else if (u < 0.125) {
-    r.status = "failed";
+    r.status = planner::PlanStatus::kFailed;
     r.reason = "node limit reached";
   } else {
-    r.status = "solved";
+    r.status = planner::PlanStatus::kSolved;
     r.arrival_time = 10 + 20 * uniform(index, 5);
     r.lower_bound = *r.arrival_time * (1 - 0.05 * uniform(index, 6) * uniform(index, 7));
     r.gap = (*r.arrival_time - *r.lower_bound) / *r.arrival_time;

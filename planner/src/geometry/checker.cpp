@@ -27,60 +27,6 @@ struct RobotSegment {
   bool resting;
 };
 
-void checkKinematics(const Scenario& sc, const Trajectory& tr, const CheckOptions& opt,
-                     CheckReport& r) {
-  const Robot& robot = sc.robot;
-  r.time_ok = true;
-  r.speed_ok = true;
-  r.workspace_ok = true;
-  if (std::abs(tr.front().t - robot.start_time) > 1e-9) {
-    r.time_ok = false;
-    r.problems.push_back("trajectory[0]: starts at t = " + fmt(tr.front().t) +
-                         ", not at robot.start_time = " + fmt(robot.start_time));
-  }
-  for (std::size_t i = 0; i < tr.size(); ++i) {
-    if (!sc.workspace.contains(tr[i].x, opt.endpoint_tolerance)) {
-      if (r.workspace_ok) r.problems.push_back("trajectory[" + std::to_string(i) + "]: outside the workspace");
-      r.workspace_ok = false;
-    }
-    if (i == 0) continue;
-    const double dt = tr[i].t - tr[i - 1].t;
-    if (dt < 0.0) {
-      if (r.time_ok) r.problems.push_back("trajectory[" + std::to_string(i) + "]: time runs backwards");
-      r.time_ok = false;
-      continue;
-    }
-    const VecX dx = tr[i].x - tr[i - 1].x;
-    const double speed_norm = robot.speed_norm == SpeedNorm::kInf ? dx.cwiseAbs().maxCoeff() : dx.norm();
-    const double allowed = robot.vmax * dt * (1.0 + opt.speed_tolerance) + 1e-12;
-    if (speed_norm > allowed) {
-      if (r.speed_ok) {
-        r.problems.push_back("trajectory[" + std::to_string(i) + "]: speed " +
-                             (dt > 0.0 ? fmt(speed_norm / dt) : std::string("infinite")) +
-                             " m/s exceeds vmax " + fmt(robot.vmax));
-      }
-      r.speed_ok = false;
-    }
-  }
-  const double arrival = tr.back().t;
-  if (sc.horizon && arrival > *sc.horizon + 1e-9) {
-    r.time_ok = false;
-    r.problems.push_back("trajectory: arrives at t = " + fmt(arrival) + " after the horizon " +
-                         fmt(*sc.horizon));
-  }
-  r.starts_at_start = (tr.front().x - robot.start).norm() <= opt.endpoint_tolerance;
-  if (!r.starts_at_start) r.problems.push_back("trajectory[0]: not at robot.start");
-  r.reaches_goal = (tr.back().x - robot.goal).norm() <= opt.endpoint_tolerance;
-  if (!r.reaches_goal) r.problems.push_back("trajectory: last row is not at robot.goal");
-  r.objective_ok = true;
-  if (sc.objective.type == ObjectiveType::kFixedTime && sc.objective.final_time &&
-      std::abs(arrival - *sc.objective.final_time) > 1e-6) {
-    r.objective_ok = false;
-    r.problems.push_back("trajectory: arrives at t = " + fmt(arrival) +
-                         ", objective.final_time is " + fmt(*sc.objective.final_time));
-  }
-}
-
 std::vector<RobotSegment> robotSegments(const Trajectory& tr) {
   std::vector<RobotSegment> segs;
   for (std::size_t i = 1; i < tr.size(); ++i) {
@@ -97,13 +43,69 @@ std::vector<RobotSegment> robotSegments(const Trajectory& tr) {
 
 }  // namespace
 
+KinematicChecks checkKinematics(const Scenario& sc, const Trajectory& tr, const CheckOptions& opt) {
+  const Robot& robot = sc.robot;
+  KinematicChecks r;
+  if (std::abs(tr.front().t - robot.start_time) > 1e-9) {
+    r.time_ok = false;
+    r.problems.push_back("trajectory[0]: starts at t = " + fmt(tr.front().t) +
+                         ", not at robot.start_time = " + fmt(robot.start_time));
+  }
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    if (!sc.workspace.contains(tr[i].x, opt.endpoint_tolerance)) {
+      if (r.workspace_ok) r.problems.push_back("trajectory[" + std::to_string(i) + "]: outside the workspace");
+      r.workspace_ok = false;
+    }
+    if (i == 0) continue;
+    const double dt = tr[i].t - tr[i - 1].t;
+    if (dt < 0.0) {
+      if (r.monotone) r.problems.push_back("trajectory[" + std::to_string(i) + "]: time runs backwards");
+      r.monotone = r.time_ok = false;
+      continue;
+    }
+    const VecX dx = tr[i].x - tr[i - 1].x;
+    const double step = robot.speed_norm == SpeedNorm::kInf ? dx.cwiseAbs().maxCoeff() : dx.norm();
+    if (step > robot.vmax * dt * (1.0 + opt.speed_tolerance) + 1e-12) {
+      if (r.speed_ok) {
+        r.problems.push_back("trajectory[" + std::to_string(i) + "]: speed " +
+                             (dt > 0.0 ? fmt(step / dt) + " m/s" : std::string("infinite")) + " exceeds vmax " +
+                             fmt(robot.vmax));
+      }
+      r.speed_ok = false;
+    }
+  }
+  const double arrival = tr.back().t;
+  if (sc.horizon && arrival > *sc.horizon + 1e-9) {
+    r.time_ok = false;
+    r.problems.push_back("trajectory: arrives at t = " + fmt(arrival) + " after the horizon " + fmt(*sc.horizon));
+  }
+  r.starts_at_start = (tr.front().x - robot.start).norm() <= opt.endpoint_tolerance;
+  if (!r.starts_at_start) r.problems.push_back("trajectory[0]: not at robot.start");
+  r.reaches_goal = (tr.back().x - robot.goal).norm() <= opt.endpoint_tolerance;
+  if (!r.reaches_goal) r.problems.push_back("trajectory: last row is not at robot.goal");
+  if (sc.objective.type == ObjectiveType::kFixedTime && sc.objective.final_time &&
+      std::abs(arrival - *sc.objective.final_time) > opt.endpoint_tolerance) {
+    r.objective_ok = false;
+    r.problems.push_back("trajectory: arrives at t = " + fmt(arrival) + ", objective.final_time is " +
+                         fmt(*sc.objective.final_time));
+  }
+  return r;
+}
+
 CheckReport checkTrajectory(const Scenario& sc, const Trajectory& tr, const CheckOptions& opt) {
   CheckReport r;
   if (tr.empty()) {
     r.problems.push_back("trajectory: empty");
     return r;
   }
-  checkKinematics(sc, tr, opt, r);
+  KinematicChecks k = checkKinematics(sc, tr, opt);
+  r.speed_ok = k.speed_ok;
+  r.time_ok = k.time_ok;
+  r.workspace_ok = k.workspace_ok;
+  r.starts_at_start = k.starts_at_start;
+  r.reaches_goal = k.reaches_goal;
+  r.objective_ok = k.objective_ok;
+  r.problems = std::move(k.problems);
 
   const double radius = sc.robot.radius;
   const double threshold = radius - opt.tolerance;

@@ -53,7 +53,7 @@ class CellSearch {
   SearchResult run() {
     SearchNode root;
     root.cell.resize(p_.pieces.size());
-    // The faces that locate the start: the most violated ones (algorithm.md 2).
+    // The faces that locate the start: the most violated ones (the paper, section 3).
     for (int j = 0; j < static_cast<int>(p_.pieces.size()); ++j) {
       root.cell[j] = static_cast<std::uint16_t>(locatedFace(p_, j, p_.start));
     }

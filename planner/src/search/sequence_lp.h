@@ -1,4 +1,4 @@
-// The LP over a sequence of S-cells C_0..C_k (algorithm.md sections 3-4):
+// The LP over a sequence of S-cells C_0..C_k (docs/planner.md):
 // waypoints z_1..z_k with z_i in C_(i-1) and C_i, speed rows on every
 // segment, and a last point (goal, T) reached from z_k. Cell rows are
 // generated lazily: solve with a few, add every violated one, re-solve.

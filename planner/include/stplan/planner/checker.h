@@ -46,6 +46,23 @@ struct CheckReport {
   long intervals = 0;            ///< segment x obstacle-piece intervals tested
 };
 
+/// The checks of a trajectory that need no obstacle: timing, speed,
+/// workspace, start, goal and objective. Part of checkTrajectory(); the
+/// Box2D replay makes the same ones.
+struct KinematicChecks {
+  bool speed_ok = true;
+  bool time_ok = true;         ///< starts at robot.start_time, t non-decreasing, within horizon
+  bool monotone = true;        ///< t non-decreasing (a trajectory that is not cannot be replayed)
+  bool workspace_ok = true;
+  bool starts_at_start = false;
+  bool reaches_goal = false;
+  bool objective_ok = true;    ///< fixed_time: arrives at final_time
+  std::vector<std::string> problems;  ///< one line per failure
+};
+/// `trajectory` must not be empty.
+KinematicChecks checkKinematics(const Scenario& scenario, const Trajectory& trajectory,
+                                const CheckOptions& options = {});
+
 /// Decides exactly whether `trajectory` is a valid plan for `scenario`:
 /// for every segment and obstacle piece (and the rest at the goal after
 /// arrival) the relative motion is linear, and the signed distance along

@@ -1,5 +1,5 @@
 // The scenario model: workspace, robot, objective and moving obstacles
-// (stplan-scenario/1, see docs in ../shared/formats.md). Units: m and s.
+// (stplan-scenario/1, docs/formats.md). Units: m and s.
 #pragma once
 
 #include <limits>

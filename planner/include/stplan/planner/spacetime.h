@@ -1,5 +1,5 @@
 // Obstacles as polytopes in space-time (Shih, Lee & Gruver 1990, eq. 3-5;
-// ../shared/algorithm.md section 1).
+// docs/planner.md).
 #pragma once
 
 #include <vector>

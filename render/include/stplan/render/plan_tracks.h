@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "stplan/planner/scenario.h"
-#include "stplan/render/figure4.h"  // motionEndTime
+#include "stplan/render/motion.h"
 #include "stplan/render/renderer.h"
 
 namespace stplan::render {

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "stplan/planner/trajectory.h"
+
 namespace stplan::stress {
 
 /// A checker's verdict on a plan.
@@ -40,7 +42,7 @@ struct ScenarioResult {
   long index = 0;               ///< k in 0 .. count-1
   std::uint64_t seed = 0;       ///< the field's seed (options.seed + k)
   int obstacles = 0;            ///< obstacles asked of the generator
-  std::string status;           ///< "solved", "infeasible" or "failed"
+  planner::PlanStatus status = planner::PlanStatus::kFailed;
   std::string reason;           ///< the planner's reason when not solved
   std::optional<double> arrival_time;  ///< s, solved only
   std::optional<double> lower_bound;   ///< s, the search's root bound (min_time)
@@ -60,7 +62,7 @@ struct ScenarioResult {
   double check_seconds = 0;     ///< wall-clock
   double replay_seconds = 0;    ///< wall-clock
 
-  bool solved() const { return status == "solved"; }
+  bool solved() const { return status == planner::PlanStatus::kSolved; }
   /// The checkers disagree (both ran and their verdicts differ).
   bool disagree() const;
   FailureKind failure() const;

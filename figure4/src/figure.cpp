@@ -1,13 +1,15 @@
 // Figure 4 of Shih, Lee & Gruver (1990), "Motion Planning with Time-varying
 // Polyhedral Obstacles Based on Graph Search and Mathematical Programming":
 // seven snapshots, the trajectories in the x-y plane, and the caption.
-#include "stplan/render/figure4.h"
+#include "stplan/figure4/figure.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace stplan::render {
+namespace stplan::figure4 {
+
+using namespace render;  // the renderer's types
 namespace {
 
 std::string speedLabel(double vmax) {
@@ -64,7 +66,7 @@ std::string figureCaption(const planner::Scenario& s, const std::vector<RobotTra
 
 }  // namespace
 
-std::vector<RobotTrack> figure4Tracks(const std::vector<Figure4Robot>& robots) {
+std::vector<RobotTrack> tracks(const std::vector<Robot>& robots) {
   std::vector<RobotTrack> tracks;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     RobotTrack t;
@@ -88,35 +90,8 @@ std::vector<RobotTrack> figure4Tracks(const std::vector<Figure4Robot>& robots) {
   return tracks;
 }
 
-double motionEndTime(const std::vector<RobotTrack>& tracks) {
-  double end = 0;
-  for (const RobotTrack& t : tracks) {
-    if (!t.trajectory.empty()) end = std::max(end, t.trajectory.back().t);
-  }
-  return end;
-}
-
-std::vector<double> frameTimes(double end_s, int fps) {
-  std::vector<double> times;
-  if (fps < 1 || !(end_s >= 0) || !std::isfinite(end_s)) return times;
-  const long n = static_cast<long>(std::floor(end_s * fps + 1e-9));
-  for (long k = 0; k <= n; ++k) times.push_back(static_cast<double>(k) / fps);
-  if (times.back() < end_s - 1e-9) times.push_back(end_s);
-  return times;
-}
-
-Image renderMotionFrame(Renderer& renderer, const planner::Scenario& scenario, const std::vector<RobotTrack>& tracks,
-                        double t_s, Size size) {
-  FrameStyle style;
-  style.legend = true;
-  char title[48];
-  std::snprintf(title, sizeof title, "t = %.2f s", t_s);
-  style.title = title;
-  return renderer.render(scenario, tracks, t_s, size, style);
-}
-
-Figure4Images renderFigure4(Renderer& renderer, const planner::Scenario& scenario,
-                            const std::vector<RobotTrack>& tracks, const Figure4Options& options) {
+Images renderFigure(Renderer& renderer, const planner::Scenario& scenario,
+                            const std::vector<RobotTrack>& tracks, const Options& options) {
   const int side = options.panel_px;
   std::vector<std::pair<double, FrameStyle>> panels;
   for (std::size_t i = 0; i < options.panel_times_s.size(); ++i) {
@@ -133,7 +108,7 @@ Figure4Images renderFigure4(Renderer& renderer, const planner::Scenario& scenari
   paths.caption = "(" + std::string(1, static_cast<char>('a' + panels.size())) + ") trajectories in x-y space";
   panels.emplace_back(0.0, paths);
 
-  Figure4Images out;
+  Images out;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     out.panels.push_back(renderer.render(scenario, tracks, panels[i].first, {side, side}, panels[i].second));
     out.panel_names.emplace_back(1, static_cast<char>('a' + i));
@@ -166,4 +141,4 @@ Figure4Images renderFigure4(Renderer& renderer, const planner::Scenario& scenari
   return out;
 }
 
-}  // namespace stplan::render
+}  // namespace stplan::figure4

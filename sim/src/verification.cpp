@@ -1,0 +1,50 @@
+#include "stplan/sim/verification.h"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+namespace stplan::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+std::string describe(const ContactEvent& c) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "contact with obstacle " << c.id << " at t = " << c.t << " s, robot at (" << c.position[0] << ", "
+    << c.position[1] << ") [" << toString(c.source) << "]";
+  return s.str();
+}
+
+std::string Verification::firstProblem() const {
+  if (!exact.problems.empty()) return "exact: " + exact.problems.front();
+  if (!replay_error.empty()) return "replay: " + replay_error;
+  if (replay && !replay->contacts.empty()) return "replay: " + describe(replay->contacts.front());
+  if (replay && !replay->problems.empty()) return "replay: " + replay->problems.front();
+  return "";
+}
+
+Verification verifyTrajectory(const planner::Scenario& scenario, const planner::Trajectory& trajectory,
+                              const VerifyOptions& options) {
+  Verification v;
+  auto t0 = Clock::now();
+  v.exact = planner::checkTrajectory(scenario, trajectory);
+  v.exact_seconds = secondsSince(t0);
+  if (scenario.dim() != 2 || (!v.exact.valid && !options.replay_invalid)) return v;
+  t0 = Clock::now();
+  try {
+    v.replay = replayTrajectory(scenario, trajectory, options.replay);
+  } catch (const std::exception& e) {
+    v.replay_error = e.what();
+  }
+  v.replay_seconds = secondsSince(t0);
+  return v;
+}
+
+}  // namespace stplan::sim
