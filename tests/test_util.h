@@ -65,12 +65,14 @@ inline RunResult runStplan(const std::string& args) {
   return r;
 }
 
-/// A 2D scenario with the given obstacles JSON array (text), point robot.
+/// A 2D scenario with the given obstacles JSON array (text), point robot,
+/// vmax 1 unless `robot_extra` gives one (a key may appear only once).
 inline std::string scenario2d(const std::string& obstacles, const std::string& robot_extra = "",
                               const std::string& start = "[0, 0]", const std::string& goal = "[10, 0]") {
+  const std::string vmax = robot_extra.find("\"vmax\"") == std::string::npos ? R"(, "vmax": 1.0)" : "";
   return R"({"format": "stplan-scenario/1", "name": "t",
     "workspace": {"min": [-20, -20], "max": [20, 20]},
-    "robot": {"start": )" + start + R"(, "goal": )" + goal + R"(, "vmax": 1.0)" + robot_extra + R"(},
+    "robot": {"start": )" + start + R"(, "goal": )" + goal + vmax + robot_extra + R"(},
     "obstacles": )" + obstacles + "}";
 }
 

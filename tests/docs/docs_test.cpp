@@ -130,7 +130,11 @@ std::vector<fs::path> repositoryFiles() {
   const fs::path root(STPLAN_SOURCE_DIR);
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
     const std::string name = it->path().filename().string();
-    if (it->is_directory() && (name == ".git" || name.rfind("build", 0) == 0 || name == "out")) {
+    if (name == ".git") {  // a folder, or in a worktree a file naming one
+      if (it->is_directory()) it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_directory() && (name.rfind("build", 0) == 0 || name == "out")) {
       it.disable_recursion_pending();
       continue;
     }
@@ -143,8 +147,8 @@ TEST(Docs, NothingPointsOutsideTheRepository) {
   // Spelled in pieces so that this file does not match itself.
   const std::string shared = std::string("..") + "/shared";
   const std::string work = std::string("/work") + "/";
-  // planner/src and planner/include still name ../shared/algorithm.md in
-  // three comments: their owner is changing them (the planner's layout
+  // planner/src and planner/include still name the shared algorithm notes
+  // in three comments: their owner is changing them (the planner's layout
   // is being reorganised), so they are left out here for now.
   const std::string skip_src = (fs::path(STPLAN_SOURCE_DIR) / "planner" / "src").string();
   const std::string skip_inc = (fs::path(STPLAN_SOURCE_DIR) / "planner" / "include").string();

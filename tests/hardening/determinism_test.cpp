@@ -44,7 +44,7 @@ void expectDeterministic(const Scenario& sc) {
 }
 
 TEST(Determinism, ShippedScenarios) {
-  for (const char* name : {"disc", "maze", "wait", "infeasible"}) {
+  for (const char* name : {"disc", "maze", "wait", "negative/infeasible"}) {
     expectDeterministic(io::readScenarioFile(test::sourcePath(std::string("scenarios/") + name + ".json")));
   }
 }

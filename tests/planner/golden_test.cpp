@@ -67,7 +67,7 @@ TEST(Golden, DiscRobotOverAWall) {
 }
 
 TEST(Golden, InfeasibleWithinTheHorizon) {
-  const Plan p = planFile("infeasible");
+  const Plan p = planFile("negative/infeasible");
   EXPECT_EQ(p.status, PlanStatus::kInfeasible);
   EXPECT_FALSE(p.reason.empty());
   // With a longer horizon the wall moves away at t = 25 and the robot gets through.

@@ -66,12 +66,12 @@ TEST(RenderCli, BadInputIsOneErrorAndNoOutput) {
     std::string args, message;
   };
   const Case cases[] = {
-      {" --times 0 --size 5 -o " + out, "--size: must be between 16 and 4096"},
-      {" --times 0,-1 -o " + out, "--times: must be finite and >= 0"},
-      {" --times 1,1 -o " + out, "--times: 1.000000 is given twice"},
+      {" --times 0 --size 5 -o " + out, "--size: must be an integer from 16 to 4096, not \"5\""},
+      {" --times 0,-1 -o " + out, "--times: must be a number >= 0, not \"-1\""},
+      {" --times 1,1 -o " + out, "--times: must not repeat a time, 1.000000 is given twice"},
       {" --times 0", "-o: required with --times"},
       {"", "nothing to render"},
-      {" --frames " + out + " --fps 0", "--fps: must be between 1 and 240"},
+      {" --frames " + out + " --fps 0", "--fps: must be an integer from 1 to 240, not \"0\""},
   };
   for (const Case& c : cases) {
     const RunResult r = runStplan(f.args() + c.args);
