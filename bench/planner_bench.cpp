@@ -6,8 +6,8 @@
 //   planner_bench [--runs N] [--suite paper|scaling|all] [--max-obstacles N]
 //                 [--jsonl FILE] [--scenarios DIR]
 //
-// paper (issue 3): figure4 at the three speeds and 10 m fields of 5-50
-// moving squares with 2 pieces. scaling (issue 7): 20 m fields of 10-200
+// paper: figure4 at the three speeds and 10 m fields of 5-50
+// moving squares with 2 pieces. scaling: 20 m fields of 10-200
 // squares and convex polygons, 1-4 pieces, obstacles up to twice the robot's
 // speed.
 #include <malloc.h>
@@ -140,13 +140,13 @@ int main(int argc, char** argv) {
     } catch (const io::InputError& e) {
       std::printf("(figure4 skipped: %s)\n", e.what());
     }
-    planner::FieldOptions squares;  // issue 3: 10 m, moving squares, 2 pieces
+    planner::FieldOptions squares;  // paper: 10 m, moving squares, 2 pieces
     squares.max_pieces = 2;
     squares.workspace = 10.0;
     fields("field", " x2 pieces", squares, 1000, {5, 10, 20, 50}, runs, max_obstacles, logp);
   }
   if (scaling) {
-    planner::FieldOptions mixed;  // issue 7: 20 m, squares and polygons, 1-4 pieces, up to 2x speed
+    planner::FieldOptions mixed;  // scaling: 20 m, squares and polygons, 1-4 pieces, up to 2x speed
     mixed.max_pieces = 4;
     mixed.polygons = true;
     mixed.speed_ratio = 2.0;

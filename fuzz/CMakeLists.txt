@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 6). Built only with -DSTPLAN_FUZZ=ON and clang:
+# libFuzzer targets. Built only with -DSTPLAN_FUZZ=ON and clang:
 # scripts/fuzz.sh configures build-fuzz that way and runs every target.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "STPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI gate of the stress harness (README, "Stress tests"): a seeded batch of
+# CI gate of the stress harness (docs/stress.md): a seeded batch of
 # 300 random fields of mixed sizes (3..20 obstacles, cycled per seed), box
 # and polygon obstacles with up to 3 motion pieces, some of them up to twice
 # as fast as the robot, each planned, checked exactly and replayed in Box2D.

@@ -51,7 +51,7 @@ stplan_test(test_cli
   LIBS stplan_planner stplan_io)
 add_dependencies(test_cli stplan)
 
-# Hardening (issue 6): limits, degenerate geometry, the tolerance band,
+# Hardening: limits, degenerate geometry, the tolerance band,
 # determinism, and the replay of fuzz findings through the fuzz/ harnesses
 # (each compiled here with its libFuzzer entry point renamed).
 set(STPLAN_FUZZ_HARNESSES fuzz_scenario:stplanFuzzScenario fuzz_plan:stplanFuzzPlan
@@ -76,7 +76,7 @@ stplan_test(test_hardening_cli
   LIBS stplan_planner stplan_io nlohmann_json::nlohmann_json)
 add_dependencies(test_hardening_cli stplan)
 
-# sim/: the Box2D replay (issue 4).
+# sim/: the Box2D replay.
 stplan_test(test_sim
   SOURCES sim/replay_contact_test.cpp sim/replay_pose_test.cpp sim/replay_band_test.cpp
           sim/agreement_test.cpp sim/report_test.cpp
@@ -86,7 +86,7 @@ stplan_test(test_sim_cli
   LIBS stplan_planner stplan_io)
 add_dependencies(test_sim_cli stplan)
 
-# render/: OSMesa frames, PNG, video and Figure 4 (issue 5).
+# render/: OSMesa frames, PNG, video and Figure 4.
 stplan_test(test_render
   SOURCES render/render_test.cpp render/png_video_test.cpp render/figure4_test.cpp
   LIBS stplan_render stplan_planner stplan_io)
@@ -95,14 +95,14 @@ stplan_test(test_render_cli
   LIBS stplan_render stplan_planner stplan_io)
 add_dependencies(test_render_cli stplan)
 
-# The certified optimum: plan --exact K (Cbc MILP) and the lower bound (issue 7).
+# The certified optimum: plan --exact K (Cbc MILP) and the lower bound.
 stplan_test(test_exact
   SOURCES planner/exact_test.cpp
   LIBS stplan_planner stplan_io
   LABELS no_sanitizer)
 add_dependencies(test_exact stplan)
 
-# stress/: random-field stress runs, shards, merge and report (issue 8).
+# stress/: random-field stress runs, shards, merge and report.
 stplan_test(test_stress
   SOURCES stress/stress_summary_test.cpp
   LIBS stplan_stress stplan_planner stplan_io)

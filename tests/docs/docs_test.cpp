@@ -5,6 +5,7 @@
 // resolves inside the repository, and nothing points outside it.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -148,8 +149,9 @@ TEST(Docs, NothingPointsOutsideTheRepository) {
   const std::string shared = std::string("..") + "/shared";
   const std::string work = std::string("/work") + "/";
   // planner/src and planner/include still name the shared algorithm notes
-  // in three comments: their owner is changing them (the planner's layout
-  // is being reorganised), so they are left out here for now.
+  // and tracker entries in a few comments: their owner is changing them
+  // (the planner's layout is being reorganised), so they are left out here
+  // for now.
   const std::string skip_src = (fs::path(STPLAN_SOURCE_DIR) / "planner" / "src").string();
   const std::string skip_inc = (fs::path(STPLAN_SOURCE_DIR) / "planner" / "include").string();
   int checked = 0;
@@ -160,6 +162,12 @@ TEST(Docs, NothingPointsOutsideTheRepository) {
     ++checked;
     EXPECT_EQ(text.find(shared), std::string::npos) << f;
     EXPECT_EQ(text.find(work), std::string::npos) << f;
+    // Comments and docs say what and why, not which tracker entry.
+    for (std::size_t at = text.find("ssue "); at != std::string::npos; at = text.find("ssue ", at + 1)) {
+      const bool numbered = at > 0 && (text[at - 1] == 'i' || text[at - 1] == 'I') && at + 5 < text.size() &&
+                            std::isdigit(static_cast<unsigned char>(text[at + 5]));
+      EXPECT_FALSE(numbered) << f << " names a tracker entry: " << text.substr(at - 1, 12);
+    }
   }
   EXPECT_GT(checked, 100);
 }

@@ -1,4 +1,4 @@
-// SIGINT / SIGTERM during `stplan figure4` and `stplan run` (issue 6): exit
+// SIGINT / SIGTERM during `stplan figure4` and `stplan run`: exit
 // 130 / 143 (not a death by the signal), one clear line on stderr, a prompt
 // stop, and the output folder holds only complete files: every PNG has its
 // signature and IEND chunk, every JSON file parses, no temporary file of an

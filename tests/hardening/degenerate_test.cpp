@@ -1,4 +1,4 @@
-// Degenerate but legal geometry (issue 6): touching is not colliding, so
+// Degenerate but legal geometry: touching is not colliding, so
 // every case here has a plan, and the planner's plan passes the exact
 // checker; the two infeasible cases say why.
 #include <gtest/gtest.h>

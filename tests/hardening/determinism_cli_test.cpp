@@ -1,5 +1,5 @@
 // Same input, same options: byte-identical files from `stplan plan` and
-// `stplan check -o` (issue 6), apart from the plan's stats keys ending in
+// `stplan check -o`, apart from the plan's stats keys ending in
 // "_seconds" (wall-clock figures), which are cut before comparing.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Same input, same options: byte-identical plans and reports (issue 6).
+// Same input, same options: byte-identical plans and reports.
 // Wall-clock figures live only under stats keys ending in "_seconds"; they
 // are the one thing erased before comparing.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Findings of issue 6 in code owned by others (planner/io). Each test states
+// Hardening findings in code owned by others (planner/io). Each test states
 // the behaviour the formats and README promise; they are DISABLED_ until the
 // owner fixes the bug named in the comment, and then simply enabled.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// SIGINT / SIGTERM during `stplan stress` (issue 6): exit 130 / 143, one
+// SIGINT / SIGTERM during `stplan stress`: exit 130 / 143, one
 // clear line on stderr, and the output folder holds only complete files:
 // no temporary file of an atomic write is left behind and every .json file
 // and every results.jsonl line parses. (tests/stress checks the contents of

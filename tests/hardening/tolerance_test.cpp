@@ -1,5 +1,5 @@
 // Property tests at the checker's tolerance (CheckOptions::tolerance, the
-// band [-tol, 0] of README "The exact checker"): seeded random convex
+// band [-tol, 0] of docs/checker.md): seeded random convex
 // obstacles, moving or not, passed by point and disc robots whose relative
 // motion runs parallel to an edge at a chosen signed clearance d. Moving
 // the pass by +-2 tol away from or towards the obstacle flips the verdict

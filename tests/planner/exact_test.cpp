@@ -1,4 +1,4 @@
-// The certified optimum (issue 7): `plan --exact K`, the K-segment MILP
+// The certified optimum: `plan --exact K`, the K-segment MILP
 // solved with Cbc, and the lower bound every min-time plan reports.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The Box2D replay: a planned trajectory is played back in a zero-gravity
 // Box2D 2.4 world, independently of the planner's own geometry, and every
 // contact between the robot's sensor circle and an obstacle is reported.
-// See README.md, "The Box2D replay", for the guarantee and the band in which
+// See docs/replay.md for the guarantee and the band in which
 // its verdict may differ from planner::checkTrajectory.
 #pragma once
 
