@@ -51,9 +51,9 @@ struct RunResult {
   std::string output;  ///< stdout and stderr together
 };
 
-/// Runs the stplan executable with `args` (a shell fragment).
-inline RunResult runStplan(const std::string& args) {
-  const std::string cmd = std::string(STPLAN_BINARY) + " " + args + " 2>&1";
+/// Runs a shell command line (stderr joins stdout).
+inline RunResult runCommand(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   RunResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -64,6 +64,9 @@ inline RunResult runStplan(const std::string& args) {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   return r;
 }
+
+/// Runs the stplan executable with `args` (a shell fragment).
+inline RunResult runStplan(const std::string& args) { return runCommand(std::string(STPLAN_BINARY) + " " + args); }
 
 /// A 2D scenario with the given obstacles JSON array (text), point robot,
 /// vmax 1 unless `robot_extra` gives one (a key may appear only once).

@@ -3,7 +3,7 @@
 // and past FLT_MAX they abort Box2D. Such scenarios are refused up front.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
 
 #include "stplan/sim/replay.h"
@@ -12,15 +12,10 @@ namespace stplan::sim {
 
 namespace {
 
-std::string meters(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
 [[noreturn]] void refuse(const std::string& field, double reach) {
-  throw std::invalid_argument(field + ": reaches " + meters(reach) +
+  char reached[32];
+  std::snprintf(reached, sizeof reached, "%.3g", reach);
+  throw std::invalid_argument(field + ": reaches " + reached +
                               " m from the workspace centre; the Box2D replay holds positions up to " +
                               std::to_string(static_cast<long>(kMaxReplayReach)) +
                               " m from it (float precision within 1 cm)");

@@ -25,16 +25,7 @@ RunResult validate(const std::string& schema, const std::vector<fs::path>& files
   std::string cmd = "python3 " + sourcePath("tests/docs/validate_json.py") + " " +
                     sourcePath("docs/schema/" + schema + ".schema.json");
   for (const fs::path& f : files) cmd += " '" + f.string() + "'";
-  cmd += " 2>&1";
-  RunResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
+  return runCommand(cmd);
 }
 
 std::string slurp(const fs::path& p) {

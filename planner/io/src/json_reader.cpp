@@ -18,33 +18,32 @@ const char* typeName(const json& v) {
   return "something else";
 }
 
-/// Follows the parser's events to know the JSON path of the current value
-/// and refuses a key named twice in one object (nlohmann::json would keep
-/// the last silently, so a file could say two things and mean one).
-class DuplicateKeys {
+/// A SAX pass that knows the JSON path of the current value and refuses a
+/// key named twice in one object (nlohmann::json would keep the last one
+/// silently, so a file could say two things and mean one). A pass of its own:
+/// nlohmann's callback parser rescans a container at every member's end,
+/// which is quadratic in an array of 100,000 obstacles.
+class DuplicateKeys : public nlohmann::json_sax<json> {
  public:
-  bool operator()(int /*depth*/, json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        element();
-        frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}});
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        frames_.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        Frame& f = frames_.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second) throw InputError(path() + ": duplicate key (named twice in one object)");
-        break;
-      }
-      case json::parse_event_t::value:
-        element();
-        break;
-    }
+  bool null() override { return element(); }
+  bool boolean(bool) override { return element(); }
+  bool number_integer(number_integer_t) override { return element(); }
+  bool number_unsigned(number_unsigned_t) override { return element(); }
+  bool number_float(number_float_t, const string_t&) override { return element(); }
+  bool string(string_t&) override { return element(); }
+  bool binary(binary_t&) override { return element(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second) throw InputError(path() + ": duplicate key (named twice in one object)");
     return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;  // syntax errors are the DOM parser's to report
   }
 
  private:
@@ -55,8 +54,18 @@ class DuplicateKeys {
     std::set<std::string> keys;
   };
 
-  void element() {
+  bool element() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().next;
+    return true;
+  }
+  bool open(bool array) {
+    element();
+    frames_.push_back({array, 0, {}, {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
   }
 
   std::string path() const {
@@ -152,10 +161,10 @@ json parseJson(const std::string& text, const std::string& what) {
     throw InputError(what + ": nested deeper than " + std::to_string(Limits::kMaxDepth) + " levels");
   }
   try {
+    json doc = json::parse(text);
     DuplicateKeys duplicates;
-    return json::parse(text, [&](int depth, json::parse_event_t event, json& parsed) {
-      return duplicates(depth, event, parsed);
-    });
+    json::sax_parse(text, &duplicates);
+    return doc;
   } catch (const json::parse_error& e) {
     std::size_t line = 1, column = 1;
     const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
