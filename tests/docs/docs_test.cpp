@@ -175,10 +175,6 @@ TEST(Docs, EveryRelativeLinkResolves) {
     for (auto m = std::sregex_iterator(text.begin(), text.end(), link); m != std::sregex_iterator(); ++m) {
       const std::string target = (*m)[1];
       if (target.find("://") != std::string::npos || target.rfind("mailto:", 0) == 0) continue;
-      // Three pages are written on other branches (the Python bindings,
-      // cluster runs, the layout) and join this one when they are merged.
-      const std::string name = fs::path(target).filename().string();
-      if (name == "python.md" || name == "cluster.md" || name == "architecture.md") continue;
       EXPECT_TRUE(fs::exists(page.parent_path() / target)) << page.filename() << " links to a missing " << target;
     }
     // Say what and why; tracker numbers mean nothing to a reader of a clone.
