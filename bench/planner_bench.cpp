@@ -140,13 +140,13 @@ int main(int argc, char** argv) {
     } catch (const io::InputError& e) {
       std::printf("(figure4 skipped: %s)\n", e.what());
     }
-    fields::FieldOptions squares;  // 10 m, moving squares, 2 pieces
+    fields::FieldOptions squares;  // paper: 10 m, moving squares, 2 pieces
     squares.max_pieces = 2;
     squares.workspace = 10.0;
     fieldRows("field", " x2 pieces", squares, 1000, {5, 10, 20, 50}, runs, max_obstacles, logp);
   }
   if (scaling) {
-    fields::FieldOptions mixed;  // 20 m, squares and polygons, 1-4 pieces, up to 2x speed
+    fields::FieldOptions mixed;  // scaling: 20 m, squares and polygons, 1-4 pieces, up to 2x speed
     mixed.max_pieces = 4;
     mixed.polygons = true;
     mixed.speed_ratio = 2.0;

@@ -51,9 +51,9 @@ struct RunResult {
   std::string output;  ///< stdout and stderr together
 };
 
-/// Runs the stplan executable with `args` (a shell fragment).
-inline RunResult runStplan(const std::string& args) {
-  const std::string cmd = std::string(STPLAN_BINARY) + " " + args + " 2>&1";
+/// Runs a shell command line (stderr joins stdout).
+inline RunResult runCommand(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   RunResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -65,12 +65,17 @@ inline RunResult runStplan(const std::string& args) {
   return r;
 }
 
-/// A 2D scenario with the given obstacles JSON array (text), point robot.
+/// Runs the stplan executable with `args` (a shell fragment).
+inline RunResult runStplan(const std::string& args) { return runCommand(std::string(STPLAN_BINARY) + " " + args); }
+
+/// A 2D scenario with the given obstacles JSON array (text), point robot,
+/// vmax 1 unless `robot_extra` gives one (a key may appear only once).
 inline std::string scenario2d(const std::string& obstacles, const std::string& robot_extra = "",
                               const std::string& start = "[0, 0]", const std::string& goal = "[10, 0]") {
+  const std::string vmax = robot_extra.find("\"vmax\"") == std::string::npos ? R"(, "vmax": 1.0)" : "";
   return R"({"format": "stplan-scenario/1", "name": "t",
     "workspace": {"min": [-20, -20], "max": [20, 20]},
-    "robot": {"start": )" + start + R"(, "goal": )" + goal + R"(, "vmax": 1.0)" + robot_extra + R"(},
+    "robot": {"start": )" + start + R"(, "goal": )" + goal + vmax + robot_extra + R"(},
     "obstacles": )" + obstacles + "}";
 }
 

@@ -5,6 +5,7 @@
 // resolves inside the repository, and nothing points outside it.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -24,16 +25,7 @@ RunResult validate(const std::string& schema, const std::vector<fs::path>& files
   std::string cmd = "python3 " + sourcePath("tests/docs/validate_json.py") + " " +
                     sourcePath("docs/schema/" + schema + ".schema.json");
   for (const fs::path& f : files) cmd += " '" + f.string() + "'";
-  cmd += " 2>&1";
-  RunResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
+  return runCommand(cmd);
 }
 
 std::string slurp(const fs::path& p) {
@@ -130,9 +122,13 @@ std::vector<fs::path> repositoryFiles() {
   const fs::path root(STPLAN_SOURCE_DIR);
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
     const std::string name = it->path().filename().string();
-    // Generated, never tracked: build trees, git's own folder, Python's caches.
-    const bool generated = name == ".git" || name.rfind("build", 0) == 0 || name == "out" ||
-                           name == "__pycache__" || name == ".pytest_cache" || name.ends_with(".egg-info");
+    if (name == ".git") {  // a folder, or in a worktree a file naming one
+      if (it->is_directory()) it.disable_recursion_pending();
+      continue;
+    }
+    // Generated, never tracked: build trees, output, Python's caches.
+    const bool generated = name.rfind("build", 0) == 0 || name == "out" || name == "__pycache__" ||
+                           name == ".pytest_cache" || name.ends_with(".egg-info");
     if (it->is_directory() && generated) {
       it.disable_recursion_pending();
       continue;
@@ -152,6 +148,12 @@ TEST(Docs, NothingPointsOutsideTheRepository) {
     ++checked;
     EXPECT_EQ(text.find(shared), std::string::npos) << f;
     EXPECT_EQ(text.find(work), std::string::npos) << f;
+    // Comments and docs say what and why, not which tracker entry.
+    for (std::size_t at = text.find("ssue "); at != std::string::npos; at = text.find("ssue ", at + 1)) {
+      const bool numbered = at > 0 && (text[at - 1] == 'i' || text[at - 1] == 'I') && at + 5 < text.size() &&
+                            std::isdigit(static_cast<unsigned char>(text[at + 5]));
+      EXPECT_FALSE(numbered) << f << " names a tracker entry: " << text.substr(at - 1, 12);
+    }
   }
   EXPECT_GT(checked, 100);
 }
@@ -168,10 +170,6 @@ TEST(Docs, EveryRelativeLinkResolves) {
     for (auto m = std::sregex_iterator(text.begin(), text.end(), link); m != std::sregex_iterator(); ++m) {
       const std::string target = (*m)[1];
       if (target.find("://") != std::string::npos || target.rfind("mailto:", 0) == 0) continue;
-      // Three pages are written on other branches (the Python bindings,
-      // cluster runs, the layout) and join this one when they are merged.
-      const std::string name = fs::path(target).filename().string();
-      if (name == "python.md" || name == "cluster.md" || name == "architecture.md") continue;
       EXPECT_TRUE(fs::exists(page.parent_path() / target)) << page.filename() << " links to a missing " << target;
     }
     // Say what and why; tracker numbers mean nothing to a reader of a clone.
