@@ -1,6 +1,6 @@
 // The C++ side of bench/plan_overhead.py: plans SCENARIO RUNS times with
-// planner::plan, as stplan.plan() does, and prints each call's wall-clock
-// time in ms, one a line.
+// planner::plan, as stplan.plan() does, and prints for each call its
+// wall-clock time and the planner's own plan_seconds, in ms, one call a line.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     const stplan::planner::Plan plan = stplan::planner::plan(scenario, {});
     const auto t1 = std::chrono::steady_clock::now();
     if (plan.status != stplan::planner::PlanStatus::kSolved) return 2;
-    std::cout << std::chrono::duration<double, std::milli>(t1 - t0).count() << "\n";
+    std::cout << std::chrono::duration<double, std::milli>(t1 - t0).count() << " "
+              << plan.stats.at("plan_seconds") * 1e3 << "\n";
   }
   return 0;
 }

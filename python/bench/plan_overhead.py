@@ -3,7 +3,12 @@
 in the C++ program plan_overhead, in alternating rounds, and prints the
 medians and the overhead. Not a test (timings depend on the machine).
 
-    PYTHONPATH=build/python /usr/bin/python3 python/bench/plan_overhead.py \
+On a busy machine the wall-clock medians of the two sides drift with the
+load; the paired figure divides each call's wall time by the planner's own
+plan_seconds of the same call, which the load affects alike, so it is the
+steadier estimate of the overhead.
+
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/plan_overhead.py \\
         build/python/plan_overhead [--rounds 20 --runs 10 SCENARIO]"""
 import argparse
 import pathlib
@@ -24,17 +29,28 @@ args = parser.parse_args()
 
 scenario = stplan.Scenario.load(args.scenario)
 stplan.plan(scenario)  # warm up (first-touch allocations, imports)
-py_ms, cpp_ms = [], []
+py, cpp = [], []  # (wall ms, the planner's plan_seconds in ms) per call
 for _ in range(args.rounds):
     out = subprocess.run([args.program, args.scenario, str(args.runs)], check=True, capture_output=True, text=True)
-    cpp_ms += [float(line) for line in out.stdout.split()]
+    cpp += [tuple(map(float, line.split())) for line in out.stdout.splitlines()]
     for _ in range(args.runs):
         t0 = time.perf_counter()
         plan = stplan.plan(scenario)
-        py_ms.append((time.perf_counter() - t0) * 1e3)
+        wall = (time.perf_counter() - t0) * 1e3
         assert plan.solved
-py, cpp = statistics.median(py_ms), statistics.median(cpp_ms)
-print(f"{pathlib.Path(args.scenario).name}: {len(py_ms)} plans each side, {args.rounds} alternating rounds")
-print(f"C++ planner::plan   median {cpp:.3f} ms")
-print(f"Python stplan.plan  median {py:.3f} ms")
-print(f"overhead            {100 * (py - cpp) / cpp:+.1f} %")
+        py.append((wall, plan.stats["plan_seconds"] * 1e3))
+
+
+def median_wall(calls):
+    return statistics.median(w for w, _ in calls)
+
+
+def median_ratio(calls):
+    return statistics.median(w / p for w, p in calls)
+
+
+print(f"{pathlib.Path(args.scenario).name}: {len(py)} plans each side, {args.rounds} alternating rounds")
+print(f"C++ planner::plan   median {median_wall(cpp):.3f} ms   (wall / plan_seconds: {median_ratio(cpp):.4f})")
+print(f"Python stplan.plan  median {median_wall(py):.3f} ms   (wall / plan_seconds: {median_ratio(py):.4f})")
+print(f"overhead            {100 * (median_wall(py) / median_wall(cpp) - 1):+.1f} % (medians), "
+      f"{100 * (median_ratio(py) / median_ratio(cpp) - 1):+.1f} % (paired)")
