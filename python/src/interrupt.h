@@ -16,7 +16,6 @@ class Interrupt {
   bool shouldStop();
   /// A std::function calling shouldStop() on this object (which must outlive it).
   std::function<bool()> poller();
-  bool raised() const { return raised_; }
   /// Call with the GIL held after the work: raises the pending exception, if any.
   void rethrow() const;
 

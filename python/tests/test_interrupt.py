@@ -13,6 +13,15 @@ from conftest import ROOT, load_json, without_seconds
 HARD = dict(seed=5, obstacles=800, workspace=20.0, pieces=4)  # plans for its whole budget (> 20 s)
 
 
+@pytest.fixture(autouse=True)
+def ctrl_c_raises():
+    """SIGINT raises KeyboardInterrupt, as in an interactive python3, also when the
+    test runner was started with SIGINT ignored (a background job of a script)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 def interrupt_after(seconds: float) -> threading.Timer:
     timer = threading.Timer(seconds, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()

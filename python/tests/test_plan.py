@@ -27,6 +27,7 @@ def test_plan_file_is_the_clis(path, run_cli, tmp_path):
     (["--speed-norm", "2"], {"speed_norm": "2"}),
     (["--objective", "fixed_time", "--final-time", "9"], {"objective": "fixed_time", "final_time": 9}),
     (["--objective", "min_distance"], {"objective": "min_distance"}),
+    (["--exact", "2"], {"exact": 2}),
 ])
 def test_overrides_are_the_clis(cli_args, kwargs, run_cli, tmp_path):
     run_cli("plan", FIGURE4, "-o", tmp_path / "cli.json", *cli_args)
