@@ -1,13 +1,11 @@
 // generate(): the seeded random-field generator (`stplan generate`), its
 // options checked as the stress runner checks them; stress() shares them.
 #include "bindings.h"
-#include "stplan/planner/field_generator.h"
-#include "stplan/stress/options.h"
+#include "field_options.h"
 
 namespace stplan::python {
 
 namespace py = pybind11;
-using planner::FieldOptions;
 
 void bindGenerate(py::module_& m) {
   py::class_<FieldOptions>(m, "FieldOptions", "Options of the random-field generator (m, m/s)")
@@ -34,7 +32,7 @@ void bindGenerate(py::module_& m) {
         options.seed = field.seed;
         options.obstacles = {field.obstacles};
         stress::validate(options);
-        return planner::generateField(field);
+        return generateField(field);
       },
       py::arg("options"));
 }

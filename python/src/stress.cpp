@@ -4,6 +4,7 @@
 #include <atomic>
 
 #include "bindings.h"
+#include "field_options.h"
 #include "interrupt.h"
 #include "stplan/stress/options.h"
 #include "stplan/stress/runner.h"
@@ -15,7 +16,7 @@ namespace py = pybind11;
 
 namespace {
 
-std::string runStress(const planner::FieldOptions& field, long count, std::uint64_t seed, const std::string& obstacles,
+std::string runStress(const FieldOptions& field, long count, std::uint64_t seed, const std::string& obstacles,
                       const std::string& shard, double time_limit, long node_limit, double dt, int jobs,
                       const std::string& out_dir, bool png) {
   stress::StressOptions options;
