@@ -28,13 +28,18 @@ set_target_properties(stplan_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${STPLAN_PYTHON_PACKAGE_DIR})
 
-# The pure-Python files beside the core, copied on every build.
-file(GLOB STPLAN_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)
+# The pure-Python files beside the core, copied whenever one changes.
+file(MAKE_DIRECTORY ${STPLAN_PYTHON_PACKAGE_DIR}/bin ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios)
 file(GLOB STPLAN_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stplan/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/stplan/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/stplan/py.typed)
-add_custom_command(TARGET stplan_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${STPLAN_PYTHON_FILES} ${STPLAN_PYTHON_PACKAGE_DIR}
-  COMMENT "Copying the stplan Python package into ${STPLAN_PYTHON_PACKAGE_DIR}")
+set(STPLAN_PYTHON_COPIES)
+foreach(file ${STPLAN_PYTHON_FILES})
+  get_filename_component(name ${file} NAME)
+  add_custom_command(OUTPUT ${STPLAN_PYTHON_PACKAGE_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy ${file} ${STPLAN_PYTHON_PACKAGE_DIR}/${name}
+    DEPENDS ${file})
+  list(APPEND STPLAN_PYTHON_COPIES ${STPLAN_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
 
 # Where `cmake --install` puts the package: Debian's dist-packages of the
 # interpreter below CMAKE_INSTALL_PREFIX (e.g. /usr/local/lib/python3/dist-packages).
@@ -50,11 +55,19 @@ install(FILES ${STPLAN_PYTHON_FILES} DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/st
 # figure4() runs the stplan executable's figure4 command (application code,
 # not a library function): the package carries the executable in bin/ and
 # the shipped scenarios in scenarios/.
-add_dependencies(stplan_python stplan)
-add_custom_command(TARGET stplan_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${STPLAN_PYTHON_PACKAGE_DIR}/bin ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:stplan> ${STPLAN_PYTHON_PACKAGE_DIR}/bin/
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${STPLAN_SCENARIO_FILES} ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios/)
+file(GLOB STPLAN_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)
+foreach(file ${STPLAN_SCENARIO_FILES})
+  get_filename_component(name ${file} NAME)
+  add_custom_command(OUTPUT ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy ${file} ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios/${name}
+    DEPENDS ${file})
+  list(APPEND STPLAN_PYTHON_COPIES ${STPLAN_PYTHON_PACKAGE_DIR}/scenarios/${name})
+endforeach()
+add_custom_command(OUTPUT ${STPLAN_PYTHON_PACKAGE_DIR}/bin/stplan
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:stplan> ${STPLAN_PYTHON_PACKAGE_DIR}/bin/stplan
+  DEPENDS stplan)
+add_custom_target(stplan_python_files ALL DEPENDS ${STPLAN_PYTHON_COPIES} ${STPLAN_PYTHON_PACKAGE_DIR}/bin/stplan)
+add_dependencies(stplan_python stplan_python_files)
 install(FILES ${STPLAN_SCENARIO_FILES} DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan/scenarios)
 install(PROGRAMS $<TARGET_FILE:stplan> DESTINATION ${STPLAN_PYTHON_INSTALL_DIR}/stplan/bin)
 

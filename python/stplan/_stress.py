@@ -46,9 +46,9 @@ def generate(seed: int = 1, obstacles: int = 10, *, pieces: int | None = None,
     options: 1..pieces motion pieces per obstacle (2), shapes "box" and/or
     "polygon" ("box"), obstacle speed up to speed_ratio times the robot's (1),
     obstacle diameters size = (min, max) m ((0.4, 1.6)), a workspace x workspace
-    m square (10), robot vmax m/s (1), radius and safety_margin m (0). Written
-    to `output` when given."""
-    field = _field(_core.FieldOptions(), seed=seed, obstacles=obstacles, pieces=pieces, shapes=shapes,
+    m square (10), robot vmax m/s (1), radius m (0) and safety_margin m (0.02:
+    above Box2D's 0.01 m skin, as in stress runs). Written to `output` when given."""
+    field = _field(_core.default_stress_field(), seed=seed, obstacles=obstacles, pieces=pieces, shapes=shapes,
                    speed_ratio=speed_ratio, size=size, workspace=workspace, vmax=vmax, radius=radius,
                    safety_margin=safety_margin)
     scenario = Scenario._wrap(_core.generate(field))

@@ -11,7 +11,13 @@ import pytest
 import stplan
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SCENARIOS = sorted((ROOT / "scenarios").glob("*.json"))
+# Every shipped scenario, those with no plan (scenarios/negative/ on newer trees) too.
+SCENARIOS = sorted((ROOT / "scenarios").rglob("*.json"))
+
+
+def scenario_file(name: str) -> pathlib.Path:
+    """The shipped scenario `name`, wherever below scenarios/ it is."""
+    return next(p for p in SCENARIOS if p.stem == name)
 
 
 @pytest.fixture(scope="session")

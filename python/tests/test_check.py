@@ -5,9 +5,9 @@ import json
 import pytest
 
 import stplan
-from conftest import ROOT, load_json
+from conftest import load_json, scenario_file
 
-FIGURE4 = ROOT / "scenarios" / "figure4.json"
+FIGURE4 = scenario_file("figure4")
 
 
 @pytest.fixture(scope="module")
@@ -58,14 +58,14 @@ def test_a_colliding_plan_is_reported():
 
 def test_bad_input():
     s = stplan.Scenario.load(FIGURE4)
-    none = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "infeasible.json"))
+    none = stplan.plan(stplan.Scenario.load(scenario_file("infeasible")))
     with pytest.raises(stplan.InputError, match="nothing to check") as e:
         stplan.check(s, none)
     assert e.value.path == "plan"
     with pytest.raises(stplan.InputError) as e:
         stplan.replay(s, stplan.plan(s), dt=0)
     assert e.value.path == "dt"
-    s3 = stplan.Scenario.load(ROOT / "scenarios" / "space3d.json")
+    s3 = stplan.Scenario.load(scenario_file("space3d"))
     with pytest.raises(stplan.InputError) as e:
         stplan.replay(s3, stplan.plan(s3))
     assert e.value.path == "workspace.min"

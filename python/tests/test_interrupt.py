@@ -8,7 +8,7 @@ import time
 import pytest
 
 import stplan
-from conftest import ROOT, load_json, without_seconds
+from conftest import load_json, scenario_file, without_seconds
 
 HARD = dict(seed=5, obstacles=800, workspace=20.0, pieces=4)  # plans for its whole budget (> 20 s)
 
@@ -30,14 +30,14 @@ def interrupt_after(seconds: float) -> threading.Timer:
 
 def test_ctrl_c_stops_a_long_plan():
     s = stplan.generate(**HARD)
-    before = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "figure4.json"))
+    before = stplan.plan(stplan.Scenario.load(scenario_file("figure4")))
     start = time.monotonic()
     interrupt_after(0.5)
     with pytest.raises(KeyboardInterrupt):
         stplan.plan(s, time_limit=60, node_limit=10**9)
     assert time.monotonic() - start < 10, "the plan ran on after Ctrl-C"
     # Usable afterwards: the same plan as before, and a further plan runs to its limit.
-    after = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "figure4.json"))
+    after = stplan.plan(stplan.Scenario.load(scenario_file("figure4")))
     assert without_seconds(after.to_json()) == without_seconds(before.to_json())
     assert stplan.plan(s, time_limit=0.3, node_limit=10**9).status in ("failed", "solved")
 

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 import stplan
-from conftest import ROOT, SCENARIOS, without_seconds
+from conftest import SCENARIOS, scenario_file, without_seconds
 
-FIGURE4 = ROOT / "scenarios" / "figure4.json"
+FIGURE4 = scenario_file("figure4")
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
@@ -60,10 +60,10 @@ def test_plan_fields_and_arrays():
 
 
 def test_3d_and_unsolved_shapes():
-    p3 = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "space3d.json"))
+    p3 = stplan.plan(stplan.Scenario.load(scenario_file("space3d")))
     assert p3.solved and p3.trajectory.shape[1] == 4
     assert stplan.position_at(p3, [0.0, 1.0]).shape == (2, 3)
-    none = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "infeasible.json"))
+    none = stplan.plan(stplan.Scenario.load(scenario_file("infeasible")))
     assert none.status == "infeasible" and none.reason and not none.solved
     assert none.trajectory.shape == (0, 3) and none.trajectory.dtype == np.float64
     with pytest.raises(ValueError, match="no trajectory"):

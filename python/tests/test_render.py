@@ -4,9 +4,9 @@ import pytest
 from PIL import Image
 
 import stplan
-from conftest import ROOT
+from conftest import scenario_file
 
-FIGURE4 = ROOT / "scenarios" / "figure4.json"
+FIGURE4 = scenario_file("figure4")
 
 
 def png_pixels(path) -> np.ndarray:

@@ -44,9 +44,10 @@ def test_file_dict_file_round_trip(path, tmp_path):
 
 def test_view_is_the_cli_writers(run_cli, tmp_path):
     # `stplan generate` prints the C++ writer's text of its scenario: the same bytes.
-    text = run_cli("generate", "--seed", 7, "--obstacles", 12, "--shapes", "box,polygon").stdout
-    assert stplan.generate(7, 12, shapes="box,polygon").to_json() == text
-    s = stplan.generate(7, 12, shapes=["polygon", "box"], output=tmp_path / "g.json")
+    text = run_cli("generate", "--seed", 7, "--obstacles", 12, "--shapes", "box,polygon",
+                   "--safety-margin", 0.02).stdout
+    assert stplan.generate(7, 12, shapes="box,polygon").to_json() == text  # 0.02 m: the default
+    s = stplan.generate(7, 12, shapes=["polygon", "box"], safety_margin=0.02, output=tmp_path / "g.json")
     assert (tmp_path / "g.json").read_text() == text
     # Read back, the reader's view is the written one (to rounding of the polygons' hulls).
     assert_close(stplan.Scenario.from_json(text).to_dict(), s.to_dict())
