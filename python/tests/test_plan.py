@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 import stplan
-from conftest import ROOT, SCENARIOS, without_seconds
+from conftest import SCENARIOS, scenario_file, without_seconds
 
-FIGURE4 = ROOT / "scenarios" / "figure4.json"
+FIGURE4 = scenario_file("figure4")
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
@@ -27,6 +27,7 @@ def test_plan_file_is_the_clis(path, run_cli, tmp_path):
     (["--speed-norm", "2"], {"speed_norm": "2"}),
     (["--objective", "fixed_time", "--final-time", "9"], {"objective": "fixed_time", "final_time": 9}),
     (["--objective", "min_distance"], {"objective": "min_distance"}),
+    (["--exact", "2"], {"exact": 2}),
 ])
 def test_overrides_are_the_clis(cli_args, kwargs, run_cli, tmp_path):
     run_cli("plan", FIGURE4, "-o", tmp_path / "cli.json", *cli_args)
@@ -59,10 +60,10 @@ def test_plan_fields_and_arrays():
 
 
 def test_3d_and_unsolved_shapes():
-    p3 = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "space3d.json"))
+    p3 = stplan.plan(stplan.Scenario.load(scenario_file("space3d")))
     assert p3.solved and p3.trajectory.shape[1] == 4
     assert stplan.position_at(p3, [0.0, 1.0]).shape == (2, 3)
-    none = stplan.plan(stplan.Scenario.load(ROOT / "scenarios" / "infeasible.json"))
+    none = stplan.plan(stplan.Scenario.load(scenario_file("infeasible")))
     assert none.status == "infeasible" and none.reason and not none.solved
     assert none.trajectory.shape == (0, 3) and none.trajectory.dtype == np.float64
     with pytest.raises(ValueError, match="no trajectory"):
