@@ -3,6 +3,7 @@
 # joins planner, io, sim and render.
 add_library(stplan_stress
   src/options.cpp
+  src/flat_object.cpp
   src/result.cpp
   src/pipeline.cpp
   src/failure_files.cpp

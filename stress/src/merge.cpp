@@ -98,14 +98,14 @@ RunOutcome mergeRuns(const std::vector<std::string>& dirs, const std::string& ou
   FailureRows rows;
   std::vector<std::pair<std::uint64_t, std::size_t>> listed;  // seed, input: failures/ to copy
   std::vector<long> lines(readers.size(), 0);
-  std::string line;
   while (!order.empty()) {
     const std::size_t i = order.top().second;
     order.pop();
     const ScenarioResult& r = head[i];
-    line = resultToJsonLine(r);
-    line += '\n';
-    results.write(line);
+    // The line as the shard wrote it (resultToJsonLine), checked by parsing:
+    // writing it again would cost as much as the rest of the merge.
+    results.write(readers[i].text());
+    results.write("\n");
     summary.add(r);
     rows.add(r);
     if (r.failure() != FailureKind::kNone) listed.emplace_back(r.seed, i);

@@ -81,7 +81,10 @@ std::string shardSetLabel(const std::vector<MergeInput>& inputs, int count) {
   std::sort(shards.begin(), shards.end());
   if (static_cast<int>(shards.size()) == count) return "0/1";  // every shard: the whole run
   std::string out;
-  for (int s : shards) out += (out.empty() ? "" : ",") + std::to_string(s);
+  for (int s : shards) {
+    if (!out.empty()) out += ',';
+    out += std::to_string(s);
+  }
   return out + "/" + std::to_string(count);
 }
 
@@ -90,7 +93,8 @@ std::string shardSetLabel(const std::vector<MergeInput>& inputs, int count) {
 std::string shardList(const std::vector<int>& shards, int count, std::size_t max_listed) {
   std::string out;
   for (std::size_t i = 0; i < shards.size() && i < max_listed; ++i) {
-    out += (i ? ", " : "") + std::to_string(shards[i]) + "/" + std::to_string(count);
+    if (i > 0) out += ", ";
+    out += std::to_string(shards[i]) + "/" + std::to_string(count);
   }
   if (shards.size() > max_listed) out += ", ... (" + std::to_string(shards.size()) + " in all)";
   return out;

@@ -1,7 +1,12 @@
 #include "stplan/stress/result.h"
 
+#include <algorithm>
+#include <string_view>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
+#include "flat_object.h"
 #include "stplan/io/io.h"
 
 namespace stplan::stress {
@@ -97,45 +102,44 @@ std::string resultToJsonLine(const ScenarioResult& r) {
 }
 
 ScenarioResult parseResultLine(const std::string& line, const std::string& where) {
-  // Unordered: a key is found by a tree lookup, not a scan (a merge reads a million lines).
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw io::InputError(where + ": not a JSON line (" + std::string(e.what()) + ")");
-  }
-  if (!j.is_object()) throw io::InputError(where + ": expected a JSON object");
-  auto field = [&](const char* key) -> const nlohmann::json& {
-    if (!j.contains(key)) throw io::InputError(where + ": " + key + ": missing");
-    return j.at(key);
+  using internal::FlatValue;
+  static const std::vector<std::string_view> kKeys{
+      "index", "seed", "obstacles", "status", "arrival_time", "lower_bound", "gap", "nodes_expanded",
+      "lps_solved", "exact", "replay", "exact_min_clearance", "replay_min_clearance", "in_band",
+      "replay_steps", "reason", "problem", "plan_seconds", "check_seconds", "replay_seconds"};
+  thread_local std::vector<FlatValue> values;
+  const std::string error = internal::readFlatObject(line, kKeys, values);
+  if (!error.empty()) throw io::InputError(where + ": " + error);
+  auto field = [&](std::string_view key) -> const FlatValue& {
+    const std::size_t i = static_cast<std::size_t>(std::find(kKeys.begin(), kKeys.end(), key) - kKeys.begin());
+    if (values[i].kind == FlatValue::Kind::kMissing) throw io::InputError(where + ": " + std::string(key) + ": missing");
+    return values[i];
   };
-  auto number = [&](const char* key) -> double {
-    const nlohmann::json& v = field(key);
-    if (!v.is_number()) throw io::InputError(where + ": " + key + ": expected a number");
-    return v.get<double>();
+  auto number = [&](std::string_view key) -> double {
+    const FlatValue& v = field(key);
+    if (!v.isNumber()) throw io::InputError(where + ": " + std::string(key) + ": expected a number");
+    return v.number;
   };
-  auto integer = [&](const char* key) -> long long {
-    const nlohmann::json& v = field(key);
-    if (!v.is_number_integer()) throw io::InputError(where + ": " + key + ": expected a whole number");
-    return v.get<long long>();
+  auto integer = [&](std::string_view key) -> long long {
+    const FlatValue& v = field(key);
+    if (!v.isWhole()) throw io::InputError(where + ": " + std::string(key) + ": expected a whole number");
+    return v.integer;
   };
-  auto text = [&](const char* key) -> std::string {
-    const nlohmann::json& v = field(key);
-    if (!v.is_string()) throw io::InputError(where + ": " + key + ": expected a string");
-    return v.get<std::string>();
+  auto text = [&](std::string_view key) -> std::string {
+    const FlatValue& v = field(key);
+    if (v.kind != FlatValue::Kind::kString) throw io::InputError(where + ": " + std::string(key) + ": expected a string");
+    return v.text;
   };
-  auto maybe = [&](const char* key) -> std::optional<double> {
-    if (field(key).is_null()) return std::nullopt;
+  auto maybe = [&](std::string_view key) -> std::optional<double> {
+    if (field(key).kind == FlatValue::Kind::kNull) return std::nullopt;
     return number(key);
   };
   ScenarioResult r;
   r.index = static_cast<long>(integer("index"));
   if (r.index < 0) throw io::InputError(where + ": index: must be >= 0");
-  const nlohmann::json& seed = field("seed");
-  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {
-    throw io::InputError(where + ": seed: expected a whole number >= 0");
-  }
-  r.seed = seed.get<std::uint64_t>();
+  const FlatValue& seed = field("seed");
+  if (seed.kind != FlatValue::Kind::kUnsigned) throw io::InputError(where + ": seed: expected a whole number >= 0");
+  r.seed = seed.unsigned_;
   r.obstacles = static_cast<int>(integer("obstacles"));
   r.status = text("status");
   if (r.status != "solved" && r.status != "infeasible" && r.status != "failed") {
@@ -150,8 +154,8 @@ ScenarioResult parseResultLine(const std::string& line, const std::string& where
   r.replay = parseVerdict(text("replay"), where + ": replay");
   r.exact_min_clearance = maybe("exact_min_clearance");
   r.replay_min_clearance = maybe("replay_min_clearance");
-  if (!field("in_band").is_boolean()) throw io::InputError(where + ": in_band: expected true or false");
-  r.in_band = field("in_band").get<bool>();
+  if (field("in_band").kind != FlatValue::Kind::kBool) throw io::InputError(where + ": in_band: expected true or false");
+  r.in_band = field("in_band").boolean;
   r.replay_steps = static_cast<long>(integer("replay_steps"));
   r.reason = text("reason");
   r.problem = text("problem");

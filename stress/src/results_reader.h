@@ -21,6 +21,8 @@ class ResultsReader {
   bool next(ScenarioResult& out);
 
   long line() const { return line_; }
+  /// The text of the last line read (no newline).
+  const std::string& text() const { return text_; }
   const std::string& path() const { return path_; }
 
  private:
