@@ -18,7 +18,7 @@ Action addStressMergeCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
-      "stress-merge", "Combine the output folders of stress shards (--shard i/n) into one (exit 0 pass, 3 fail)");
+      "stress-merge", "Combine the complete output folders of stress shards (--shard i/n) into one (exit 0 pass, 3 fail, 1 missing shards)");
   sub->add_option("DIR", args->dirs, "output folders of stplan stress")->required();
   sub->add_option("-o,--output", args->output, "merged output folder")->required();
   sub->add_flag("--no-png", args->no_png, "skip summary.png (no OSMesa rendering)");

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stress_json.h"
 #include "test_util.h"
 
 namespace stplan::test {
@@ -23,37 +24,6 @@ using json = nlohmann::json;
 // Small mixed fields, some obstacles faster than the robot: quick, yet every
 // stage runs and every obstacle count differs from its neighbour.
 const std::string kRun = "--count 12 --seed 500 --obstacles 3..6 --speed-ratio 2 --no-png";
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// The value without wall-clock figures (keys ending in "_seconds").
-json withoutSeconds(json j) {
-  if (j.is_object()) {
-    json out = json::object();
-    for (auto& [k, v] : j.items()) {
-      if (k.size() < 8 || k.compare(k.size() - 8, 8, "_seconds") != 0) out[k] = withoutSeconds(v);
-    }
-    return out;
-  }
-  if (j.is_array()) {
-    for (auto& v : j) v = withoutSeconds(v);
-  }
-  return j;
-}
-
-std::vector<json> resultLines(const fs::path& dir) {
-  std::vector<json> lines;
-  std::ifstream in(dir / "results.jsonl");
-  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
-  return lines;
-}
-
-json summaryOf(const fs::path& dir) { return json::parse(readAll(dir / "summary.json")); }
 
 class StressCli : public ::testing::Test {
  protected:

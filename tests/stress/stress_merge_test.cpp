@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stress_json.h"
 #include "test_util.h"
 
 namespace stplan::test {
@@ -18,29 +19,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 const std::string kRun = "--count 8 --seed 900 --obstacles 3..5 --no-png";
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-json withoutSeconds(json j) {
-  if (j.is_object()) {
-    json out = json::object();
-    for (auto& [k, v] : j.items()) {
-      if (k.size() < 8 || k.compare(k.size() - 8, 8, "_seconds") != 0) out[k] = withoutSeconds(v);
-    }
-    return out;
-  }
-  if (j.is_array()) {
-    for (auto& v : j) v = withoutSeconds(v);
-  }
-  return j;
-}
-
-json summaryOf(const fs::path& d) { return json::parse(readAll(d / "summary.json")); }
 
 class StressMerge : public ::testing::Test {
  protected:
