@@ -5,8 +5,10 @@
 # merged summary.json equals a single local run of the same options apart
 # from "_seconds" values and that the merged results.jsonl has every seed
 # once; then that a requeued task (Slurm reruns it into the same folder)
-# still merges to the same result, and that the merge job fails, naming it,
-# when a shard is missing. Every daemon it started is stopped on any exit.
+# still merges to the same result, that the merge job fails, naming it,
+# when a shard is missing, that findings (exit 3) fail the merge job but not
+# the tasks, and that an array not starting at 0 is refused. Every daemon it
+# started is stopped on any exit.
 #
 #   bash tests/slurm/stress_slurm_test.sh STPLAN_BINARY
 # Exit 0 pass, 1 fail, 77 skipped (no slurm-wlm/munge, or not root).
@@ -132,6 +134,27 @@ wait_jobs 120 "$merge3"
 grep -q "missing shard 1/4" "$tmp/runs/logs/merge3.out" || fail "merge without shard 1: $(cat "$tmp/runs/logs/merge3.out")"
 [ ! -e "$tmp/runs/1/all/summary.json" ] || fail "merge without shard 1 wrote a summary"
 echo "a missing shard fails the merge job ($((SECONDS - start)) s)"
+
+# Findings (grazing plans without a safety margin: the checkers disagree)
+# do not fail the tasks; the merge job fails with them (exit 3). An array
+# that does not start at 0 is refused by every task, naming the problem.
+grazing=(--count 8 --seed 500 --obstacles 6 --safety-margin 0 --no-png)
+found=$(sbatch --parsable --array=0-1 --output=runs/logs/grazing-%a.out scripts/slurm/stress.sbatch runs/2 "${grazing[@]}")
+verdict=$(sbatch --parsable --dependency=afterany:"$found" --output=runs/logs/grazing-merge.out \
+  scripts/slurm/merge.sbatch runs/2)
+shifted=$(sbatch --parsable --array=1-2 --output=runs/logs/shifted-%a.out scripts/slurm/stress.sbatch runs/3 "${grazing[@]}")
+wait_jobs 120 "$found,$verdict,$shifted"
+for i in 0 1; do
+  [ "$(job_state "${found}_$i")" = "COMPLETED 0:0" ] || fail "grazing task $i: $(job_state "${found}_$i")"
+done
+grep -q "has findings (exit 3)" runs/logs/grazing-*.out || fail "no grazing task reported its findings"
+[ "$(job_state "$verdict")" = "FAILED 3:0" ] || fail "merge of the grazing run: $(job_state "$verdict")"
+for i in 1 2; do
+  [ "$(job_state "${shifted}_$i")" = "FAILED 1:0" ] || fail "array 1-2, task $i: $(job_state "${shifted}_$i")"
+  grep -q "the array must be 0-N with step 1" "runs/logs/shifted-$i.out" || fail "array 1-2, task $i: $(cat "runs/logs/shifted-$i.out")"
+done
+[ ! -e runs/3 ] || fail "array 1-2 wrote runs/3"
+echo "findings fail the merge, not the tasks; an array not from 0 is refused ($((SECONDS - start)) s)"
 
 passed=1
 echo "PASSED in $((SECONDS - start)) s"
