@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "lower_bound.h"
 #include "search/static_bound.h"
 #include "stplan/planner/checker.h"
 #include "stplan/planner/field_generator.h"
@@ -138,22 +139,23 @@ struct QualityRow {
   std::string family;
   int fields = 0, solved = 0, invalid = 0, exact_solved = 0, proved = 0;
   int beaten = 0;  // the MILP found an earlier plan, proved optimal or not
-  std::vector<double> ratio, gap, cpu_ms, exact_ms;
+  std::vector<double> ratio, gap, free_gap, cpu_ms, exact_ms;
 };
 
 void printQualityHeader() {
-  std::printf("%-18s %6s %6s %6s %6s | %8s %8s %8s | %8s %8s | %8s %8s %9s\n", "family", "fields", "solved",
-              "proved", "beaten", "opt_med", "opt_p95", "opt_max", "gap_med", "gap_p95", "cpu_med", "cpu_p95",
-              "exact_med");
+  std::printf("%-18s %6s %6s %6s %6s | %8s %8s %8s | %8s %8s | %8s %8s | %8s %8s %9s\n", "family", "fields",
+              "solved", "proved", "beaten", "opt_med", "opt_p95", "opt_max", "gap_med", "gap_p95", "free_med",
+              "free_p95", "cpu_med", "cpu_p95", "exact_med");
 }
 
 void printQuality(const QualityRow& r) {
   auto pct = [](double v) { return 100.0 * (v - 1.0); };
-  std::printf("%-18s %6d %6d %6d %6d | %7.2f%% %7.2f%% %7.2f%% | %7.1f%% %7.1f%% | %8.1f %8.1f %9.0f\n",
+  std::printf("%-18s %6d %6d %6d %6d | %7.2f%% %7.2f%% %7.2f%% | %7.1f%% %7.1f%% | %7.1f%% %7.1f%% | "
+              "%8.1f %8.1f %9.0f\n",
               r.family.c_str(), r.fields, r.solved, r.proved, r.beaten, pct(percentile(r.ratio, 0.5)),
               pct(percentile(r.ratio, 0.95)), pct(worst(r.ratio)), 100.0 * percentile(r.gap, 0.5),
-              100.0 * percentile(r.gap, 0.95), percentile(r.cpu_ms, 0.5), percentile(r.cpu_ms, 0.95),
-              percentile(r.exact_ms, 0.5));
+              100.0 * percentile(r.gap, 0.95), 100.0 * percentile(r.free_gap, 0.5), 100.0 * percentile(r.free_gap, 0.95),
+              percentile(r.cpu_ms, 0.5), percentile(r.cpu_ms, 0.95), percentile(r.exact_ms, 0.5));
   if (r.invalid) std::printf("  %d INVALID plans\n", r.invalid);
 }
 
@@ -164,8 +166,8 @@ void add(QualityRow& to, const QualityRow& r) {
   to.exact_solved += r.exact_solved;
   to.proved += r.proved;
   to.beaten += r.beaten;
-  for (auto [a, b] : {std::pair{&to.ratio, &r.ratio}, {&to.gap, &r.gap}, {&to.cpu_ms, &r.cpu_ms},
-                      {&to.exact_ms, &r.exact_ms}}) {
+  for (auto [a, b] : {std::pair{&to.ratio, &r.ratio}, {&to.gap, &r.gap}, {&to.free_gap, &r.free_gap},
+                      {&to.cpu_ms, &r.cpu_ms}, {&to.exact_ms, &r.exact_ms}}) {
     a->insert(a->end(), b->begin(), b->end());
   }
 }
@@ -182,8 +184,8 @@ struct Settings {
 
 void qualitySuite(const Settings& s) {
   std::printf("== quality: arrival / proved K-segment optimum - 1 (opt_*), arrival / stats.lower_bound - 1\n"
-              "   (gap_*), CPU ms to the plan (cpu_*; the planner returns its first plan) and of --exact K;\n"
-              "   beaten: the MILP found an earlier plan (proved or not)\n");
+              "   (gap_*), the same with the free-space bound alone (free_*), CPU ms to the plan (cpu_*; the\n"
+              "   planner returns its first plan) and of --exact K; beaten: the MILP found an earlier plan\n");
   printQualityHeader();
   QualityRow all;
   all.family = "all";
@@ -208,6 +210,7 @@ void qualitySuite(const Settings& s) {
         row.cpu_ms.push_back(t.cpu_ms);
         const double arrival = t.plan.arrivalTime();
         row.gap.push_back(arrival / t.plan.stats.at("lower_bound") - 1.0);
+        row.free_gap.push_back(arrival / planner::internal::freeSpaceLowerBound(sc) - 1.0);
         planner::PlannerOptions ex;
         ex.exact_segments = static_cast<int>(t.plan.trajectory.size()) - 1 + 2;
         ex.time_limit_s = s.exact_time;
@@ -377,22 +380,22 @@ planner::Scenario polygonGrid(int n, std::uint64_t seed) {
 struct MazeRow {
   std::string family;
   int instances = 0, solved = 0, invalid = 0, within_1s = 0;
-  std::vector<double> cpu_ms, ratio;
+  std::vector<double> cpu_ms, ratio, bound_ms;
 };
 
 void printMaze(const MazeRow& r) {
   auto pct = [](double v) { return 100.0 * (v - 1.0); };
-  std::printf("%-14s %9d %6d %9d | %8.1f %9.1f | %8.2f%% %8.2f%%\n", r.family.c_str(), r.instances, r.solved,
-              r.within_1s, percentile(r.cpu_ms, 0.5), worst(r.cpu_ms), pct(percentile(r.ratio, 0.5)),
-              pct(worst(r.ratio)));
+  std::printf("%-14s %9d %6d %9d | %8.1f %9.1f | %8.2f%% %8.2f%% | %8.1f %8.1f\n", r.family.c_str(), r.instances,
+              r.solved, r.within_1s, percentile(r.cpu_ms, 0.5), worst(r.cpu_ms), pct(percentile(r.ratio, 0.5)),
+              pct(worst(r.ratio)), percentile(r.bound_ms, 0.5), worst(r.bound_ms));
   if (r.invalid) std::printf("  %d INVALID plans\n", r.invalid);
 }
 
 void mazeSuite(const Settings& s) {
   std::printf("== maze and grid: solved, CPU ms per plan (unsolved ones too), arrival / static\n"
-              "   shortest-path bound - 1 (solved ones)\n");
-  std::printf("%-14s %9s %6s %9s | %8s %9s | %9s %9s\n", "family", "instances", "solved", "within_1s", "cpu_med",
-              "cpu_max", "stat_med", "stat_max");
+              "   shortest-path bound - 1 (solved ones), CPU ms of that bound alone (bound_*)\n");
+  std::printf("%-14s %9s %6s %9s | %8s %9s | %9s %9s | %8s %8s\n", "family", "instances", "solved", "within_1s",
+              "cpu_med", "cpu_max", "stat_med", "stat_max", "bound_med", "bound_max");
   MazeRow all;
   all.family = "all";
   for (int kind = 0; kind < 2; ++kind) {
@@ -407,7 +410,9 @@ void mazeSuite(const Settings& s) {
         opt.time_limit_s = s.plan_time;
         const Timed t = timedPlan(sc, opt, s.timing_runs);
         row.cpu_ms.push_back(t.cpu_ms);
+        const std::clock_t c0 = std::clock();
         const std::optional<double> bound = planner::internal::staticArrivalBound(sc);
+        row.bound_ms.push_back(1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
         if (t.plan.status == planner::PlanStatus::kSolved) {
           ++row.solved;
           if (t.cpu_ms <= 1000.0) ++row.within_1s;
@@ -428,6 +433,7 @@ void mazeSuite(const Settings& s) {
       all.within_1s += row.within_1s;
       all.cpu_ms.insert(all.cpu_ms.end(), row.cpu_ms.begin(), row.cpu_ms.end());
       all.ratio.insert(all.ratio.end(), row.ratio.begin(), row.ratio.end());
+      all.bound_ms.insert(all.bound_ms.end(), row.bound_ms.begin(), row.bound_ms.end());
     }
   }
   printMaze(all);
