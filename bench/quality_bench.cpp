@@ -14,7 +14,7 @@
 // parity. K = the plan's segments + 2; an optimum counts only where the
 // MILP proved it (stats exact_proved) within --exact-time (wall s, 20);
 // "beaten" counts the fields where the MILP found an earlier plan, proved
-// optimal or not.
+// optimal or not, and best_max is the worst arrival / the earlier of the two.
 // maze: 10 x 10 to 20 x 20 static mazes (1 m cells, 0.1 m walls, some loops)
 // and grids of random convex polygons (1 m cells), each with 5-10 moving
 // boxes that patrol and then park; arrival against the static
@@ -139,24 +139,28 @@ struct QualityRow {
   std::string family;
   int fields = 0, solved = 0, invalid = 0, exact_solved = 0, proved = 0;
   int beaten = 0;  // the MILP found an earlier plan, proved optimal or not
+  int unsound = 0;  // stats.lower_bound above a plan's arrival: a bug
   std::vector<double> ratio, gap, free_gap, cpu_ms, exact_ms;
+  std::vector<double> best;  // arrival / the earlier of it and the MILP's plan, proved or not
 };
 
 void printQualityHeader() {
-  std::printf("%-18s %6s %6s %6s %6s | %8s %8s %8s | %8s %8s | %8s %8s | %8s %8s %9s\n", "family", "fields",
-              "solved", "proved", "beaten", "opt_med", "opt_p95", "opt_max", "gap_med", "gap_p95", "free_med",
-              "free_p95", "cpu_med", "cpu_p95", "exact_med");
+  std::printf("%-18s %6s %6s %6s %6s | %8s %8s %8s | %8s | %8s %8s | %8s %8s | %8s %8s %9s\n", "family", "fields",
+              "solved", "proved", "beaten", "opt_med", "opt_p95", "opt_max", "best_max", "gap_med", "gap_p95",
+              "free_med", "free_p95", "cpu_med", "cpu_p95", "exact_med");
 }
 
 void printQuality(const QualityRow& r) {
   auto pct = [](double v) { return 100.0 * (v - 1.0); };
-  std::printf("%-18s %6d %6d %6d %6d | %7.2f%% %7.2f%% %7.2f%% | %7.1f%% %7.1f%% | %7.1f%% %7.1f%% | "
+  std::printf("%-18s %6d %6d %6d %6d | %7.2f%% %7.2f%% %7.2f%% | %7.2f%% | %7.1f%% %7.1f%% | %7.1f%% %7.1f%% | "
               "%8.1f %8.1f %9.0f\n",
               r.family.c_str(), r.fields, r.solved, r.proved, r.beaten, pct(percentile(r.ratio, 0.5)),
-              pct(percentile(r.ratio, 0.95)), pct(worst(r.ratio)), 100.0 * percentile(r.gap, 0.5),
-              100.0 * percentile(r.gap, 0.95), 100.0 * percentile(r.free_gap, 0.5), 100.0 * percentile(r.free_gap, 0.95),
-              percentile(r.cpu_ms, 0.5), percentile(r.cpu_ms, 0.95), percentile(r.exact_ms, 0.5));
+              pct(percentile(r.ratio, 0.95)), pct(worst(r.ratio)), pct(worst(r.best)),
+              100.0 * percentile(r.gap, 0.5), 100.0 * percentile(r.gap, 0.95), 100.0 * percentile(r.free_gap, 0.5),
+              100.0 * percentile(r.free_gap, 0.95), percentile(r.cpu_ms, 0.5), percentile(r.cpu_ms, 0.95),
+              percentile(r.exact_ms, 0.5));
   if (r.invalid) std::printf("  %d INVALID plans\n", r.invalid);
+  if (r.unsound) std::printf("  %d LOWER BOUNDS ABOVE A PLAN'S ARRIVAL\n", r.unsound);
 }
 
 void add(QualityRow& to, const QualityRow& r) {
@@ -166,8 +170,9 @@ void add(QualityRow& to, const QualityRow& r) {
   to.exact_solved += r.exact_solved;
   to.proved += r.proved;
   to.beaten += r.beaten;
-  for (auto [a, b] : {std::pair{&to.ratio, &r.ratio}, {&to.gap, &r.gap}, {&to.free_gap, &r.free_gap},
-                      {&to.cpu_ms, &r.cpu_ms}, {&to.exact_ms, &r.exact_ms}}) {
+  to.unsound += r.unsound;
+  for (auto [a, b] : {std::pair{&to.ratio, &r.ratio}, {&to.best, &r.best}, {&to.gap, &r.gap},
+                      {&to.free_gap, &r.free_gap}, {&to.cpu_ms, &r.cpu_ms}, {&to.exact_ms, &r.exact_ms}}) {
     a->insert(a->end(), b->begin(), b->end());
   }
 }
@@ -209,6 +214,7 @@ void qualitySuite(const Settings& s) {
         if (!valid(sc, t.plan)) ++row.invalid;
         row.cpu_ms.push_back(t.cpu_ms);
         const double arrival = t.plan.arrivalTime();
+        if (t.plan.stats.at("lower_bound") > arrival + 1e-9) ++row.unsound;
         row.gap.push_back(arrival / t.plan.stats.at("lower_bound") - 1.0);
         row.free_gap.push_back(arrival / planner::internal::freeSpaceLowerBound(sc) - 1.0);
         planner::PlannerOptions ex;
@@ -218,8 +224,11 @@ void qualitySuite(const Settings& s) {
         const planner::Plan e = planner::plan(sc, ex);
         row.exact_ms.push_back(1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
         const bool proved = e.status == planner::PlanStatus::kSolved && e.stats.at("exact_proved") == 1.0;
+        row.best.push_back(e.status == planner::PlanStatus::kSolved ? arrival / std::min(arrival, e.arrivalTime())
+                                                                     : 1.0);
         if (e.status == planner::PlanStatus::kSolved) {
           ++row.exact_solved;
+          if (t.plan.stats.at("lower_bound") > e.arrivalTime() + 1e-9) ++row.unsound;
           if (e.arrivalTime() < arrival * (1.0 - 1e-6)) ++row.beaten;
         }
         if (proved) {
@@ -227,7 +236,7 @@ void qualitySuite(const Settings& s) {
           row.ratio.push_back(arrival / e.arrivalTime());
         }
         if (s.list) {
-          std::printf("  %s: arrival %.4f, K=%d %s %.4f, lower bound %.4f, cpu %.1f ms\n", sc.name.c_str(),
+          std::printf("  %s: arrival %.6f, K=%d %s %.6f, lower bound %.6f, cpu %.1f ms\n", sc.name.c_str(),
                       arrival, ex.exact_segments, proved ? "optimum" : "not proved", e.arrivalTime(),
                       t.plan.stats.at("lower_bound"), t.cpu_ms);
         }
@@ -380,6 +389,7 @@ planner::Scenario polygonGrid(int n, std::uint64_t seed) {
 struct MazeRow {
   std::string family;
   int instances = 0, solved = 0, invalid = 0, within_1s = 0;
+  int unsound = 0;  // the static bound above a plan's arrival: a bug
   std::vector<double> cpu_ms, ratio, bound_ms;
 };
 
@@ -389,6 +399,7 @@ void printMaze(const MazeRow& r) {
               r.solved, r.within_1s, percentile(r.cpu_ms, 0.5), worst(r.cpu_ms), pct(percentile(r.ratio, 0.5)),
               pct(worst(r.ratio)), percentile(r.bound_ms, 0.5), worst(r.bound_ms));
   if (r.invalid) std::printf("  %d INVALID plans\n", r.invalid);
+  if (r.unsound) std::printf("  %d STATIC BOUNDS ABOVE A PLAN'S ARRIVAL\n", r.unsound);
 }
 
 void mazeSuite(const Settings& s) {
@@ -418,9 +429,10 @@ void mazeSuite(const Settings& s) {
           if (t.cpu_ms <= 1000.0) ++row.within_1s;
           if (!valid(sc, t.plan)) ++row.invalid;
           if (bound) row.ratio.push_back(t.plan.arrivalTime() / *bound);
+          if (bound && *bound > t.plan.arrivalTime() + 1e-9) ++row.unsound;
         }
         if (s.list) {
-          std::printf("  %s (%zu obstacles): %s, arrival %.4f, static bound %.4f, cpu %.1f ms%s%s\n",
+          std::printf("  %s (%zu obstacles): %s, arrival %.6f, static bound %.6f, cpu %.1f ms%s%s\n",
                       sc.name.c_str(), sc.obstacles.size(), planner::toString(t.plan.status),
                       t.plan.arrivalTime(), bound.value_or(NAN), t.cpu_ms, t.plan.reason.empty() ? "" : ": ",
                       t.plan.reason.c_str());
@@ -431,6 +443,7 @@ void mazeSuite(const Settings& s) {
       all.solved += row.solved;
       all.invalid += row.invalid;
       all.within_1s += row.within_1s;
+      all.unsound += row.unsound;
       all.cpu_ms.insert(all.cpu_ms.end(), row.cpu_ms.begin(), row.cpu_ms.end());
       all.ratio.insert(all.ratio.end(), row.ratio.begin(), row.ratio.end());
       all.bound_ms.insert(all.bound_ms.end(), row.bound_ms.begin(), row.bound_ms.end());

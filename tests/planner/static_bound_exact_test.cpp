@@ -28,7 +28,9 @@ TEST(StaticBound, NeverAboveTheExactOptimum) {
     if (best.status != PlanStatus::kSolved) continue;
     proved += best.stats.at("exact_proved") == 1.0;
     EXPECT_LE(best.stats.at("lower_bound"), best.arrivalTime() + 1e-9) << sc.name;
-    if (const std::optional<double> b = staticArrivalBound(sc)) EXPECT_LE(*b, best.arrivalTime() + 1e-9) << sc.name;
+    if (const std::optional<double> b = staticArrivalBound(sc)) {
+      EXPECT_LE(*b, best.arrivalTime() + 1e-9) << sc.name;
+    }
   }
   EXPECT_GE(proved, 6);
 }

@@ -181,7 +181,8 @@ TEST(StaticBound, ThroughAPointWhereTwoObstaclesTouch) {
   // tangent to the lower one, whose node keeps it.
   const Scenario sc = io::parseScenario(scenario2d(R"([
       {"id": "L", "shape": {"type": "polygon", "vertices": [[0, 0], [-3, 1.5], [-3, -1.5]]}},
-      {"id": "D", "shape": {"type": "polygon", "vertices": [[0, 0], [0.5209445, -2.9544233], [2.2981333, -1.9283628]]}}])",
+      {"id": "D", "shape": {"type": "polygon",
+                            "vertices": [[0, 0], [0.5209445, -2.9544233], [2.2981333, -1.9283628]]}}])",
       R"(, "speed_norm": "2")", "[-1, -1.7320508]", "[2, 0]"));
   const Trajectory through = test::traj({{0, -1, -1.7320508}, {2, 0, 0}, {4, 2, 0}});
   ASSERT_TRUE(checkTrajectory(sc, through).valid);
