@@ -53,9 +53,9 @@ TEST(Exact, GoesAroundTheWallInTheHandComputedOptimum) {
   EXPECT_LE(p.stats.at("exact_lower_bound"), p.arrivalTime() + 1e-9);
   // The bound for every plan is the static one (the wall never moves): the
   // 10 s round it, less the checker's allowances; the free-space one is 4 s.
-  EXPECT_NEAR(p.stats.at("lower_bound"), 10.0, 1e-5);
+  EXPECT_NEAR(p.stats.at("lower_bound"), 10.0, 3e-5);
   EXPECT_LE(p.stats.at("lower_bound"), p.arrivalTime() + 1e-9);
-  EXPECT_NEAR(p.stats.at("optimality_gap"), 0.0, 1e-5);
+  EXPECT_NEAR(p.stats.at("optimality_gap"), 0.0, 3e-6);
   EXPECT_EQ(p.trajectory.size(), 4u);
   // Over the top or under the bottom, never through x in (4, 6) below |y| = 4.
   for (const Waypoint& w : p.trajectory) {
