@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -220,200 +221,226 @@ std::vector<VecX> faceSeparated(const Problem& p, const Formulation& form, const
   return out;
 }
 
-}  // namespace
-
-Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& options,
-               std::chrono::steady_clock::time_point t0, Plan out) {
-  auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  const int K = options.exact_segments;
-  const int d = p.dim;
-  out.stats["exact_segments"] = K;
-  auto fail = [&](PlanStatus status, std::string why) {
-    out.status = status;
-    out.reason = std::move(why);
-    out.stats["plan_seconds"] = seconds();
-    return out;
-  };
-  if (p.objective != ObjectiveType::kMinTime) {
-    return fail(PlanStatus::kFailed, "--exact solves objective min_time only");
-  }
-  const double lower_bound = arrivalLowerBound(sc);
-
-  // Warm start: the normal planner's plan, if it fits into K segments.
-  PlannerOptions warm_options = options;
-  warm_options.exact_segments = 0;
-  warm_options.time_limit_s = kWarmShare * options.time_limit_s;
-  const Plan warm = plan(sc, warm_options);
-  const bool have_warm = warm.status == PlanStatus::kSolved &&
-                         static_cast<int>(warm.trajectory.size()) - 1 <= K;
-  out.stats["exact_warm_arrival"] = warm.status == PlanStatus::kSolved ? warm.arrivalTime() : 0.0;
-
-  // With a warm start every better plan arrives by its arrival, which bounds
-  // every waypoint's time and so the big-Ms; without, the horizon does.
-  double t_ub = p.horizon;
-  Formulation form;
-  std::vector<VecX> warm_points;
-  if (have_warm) {
-    t_ub = std::min(p.horizon, warm.arrivalTime() + kWarmSlack);
-    form = choosePieces(p, t_ub);
-    if (!form.region_empty) warm_points = faceSeparated(p, form, warm.trajectory);
-    if (warm_points.empty() || static_cast<int>(warm_points.size()) - 1 > K) {
-      warm_points.clear();
-      t_ub = p.horizon;
-    }
-  }
-  if (warm_points.empty()) form = choosePieces(p, t_ub);
-  out.stats["exact_pieces_used"] = static_cast<double>(form.pieces.size());
-  out.stats["exact_pieces_pruned"] = static_cast<double>(form.pruned);
-  const double t_lo = std::max(p.t_start, p.t_goal_min);
-  if (form.region_empty || t_lo > t_ub) {
-    return fail(PlanStatus::kInfeasible, "no motion from the start reaches the goal within the horizon");
-  }
-  // Pad a shorter warm start by repeating its last point (zero-length segments).
-  while (!warm_points.empty() && static_cast<int>(warm_points.size()) < K + 1) {
-    warm_points.push_back(warm_points.back());
-  }
-
-  // Columns: the waypoints z_1..z_(K-1), then T.
+// The K-segment model: its matrix, the columns of every waypoint and of T,
+// and the warm start's value of every binary (empty without a warm start).
+struct Model {
   Milp m;
-  std::vector<int> point_col(K + 1, -1);  // first column of z_i (x then t); -1 for z_0
-  for (int i = 1; i < K; ++i) {
-    point_col[i] = m.cols();
-    for (int c = 0; c < d; ++c) {
-      m.addCol(p.ws_min[c], p.ws_max[c], 0.0, false, "x" + std::to_string(i) + "_" + std::to_string(c));
+  std::vector<int> point_col;  // first column of z_i (x then t); -1 for z_0 and z_K
+  int col_T = -1;
+  std::vector<double> warm_values;
+  int binaries = 0;
+};
+
+// Builds the MILP of exact_milp.h row by row: the columns, then the speed and
+// time rows of every segment, then the face choices of every segment and
+// piece (that order is the row order Cbc sees).
+class ModelBuilder {
+ public:
+  ModelBuilder(const Scenario& sc, const Problem& p, const Formulation& form, const std::vector<VecX>& warm_points,
+               int K, double t_lo, double t_ub)
+      : sc_(sc), p_(p), form_(form), warm_points_(warm_points), K_(K), d_(p.dim), t_lo_(t_lo), t_ub_(t_ub) {}
+
+  // The model, or nothing with the reason in `why_not`.
+  std::optional<Model> build(std::string& why_not) {
+    addColumns();
+    addSegmentRows();
+    for (int i = 0; i < K_; ++i) {
+      for (const PieceUse& use : form_.pieces) {
+        if (!addFaceChoice(i, use, why_not)) return std::nullopt;
+      }
     }
-    m.addCol(p.t_start, t_ub, 0.0, false, "t" + std::to_string(i));
+    return std::move(model_);
   }
-  const int col_T = m.addCol(t_lo, t_ub, 1.0, false, "T");
-  auto expr = [&](int i, const VecX& a, double b) {
+
+ private:
+  // Columns: the waypoints z_1..z_(K-1), then T.
+  void addColumns() {
+    Milp& m = model_.m;
+    model_.point_col.assign(K_ + 1, -1);
+    for (int i = 1; i < K_; ++i) {
+      model_.point_col[i] = m.cols();
+      for (int c = 0; c < d_; ++c) {
+        m.addCol(p_.ws_min[c], p_.ws_max[c], 0.0, false, "x" + std::to_string(i) + "_" + std::to_string(c));
+      }
+      m.addCol(p_.t_start, t_ub_, 0.0, false, "t" + std::to_string(i));
+    }
+    model_.col_T = m.addCol(t_lo_, t_ub_, 1.0, false, "T");
+  }
+
+  // a . z_i + b over the columns of point i.
+  Affine expr(int i, const VecX& a, double b) const {
     Affine e;
     e.c = b;
-    for (int c = 0; c <= d; ++c) {
+    for (int c = 0; c <= d_; ++c) {
       if (a[c] == 0.0) continue;
       if (i == 0) {
-        e.c += a[c] * p.start[c];
-      } else if (i == K) {
-        if (c < d) {
-          e.c += a[c] * p.goal[c];
+        e.c += a[c] * p_.start[c];
+      } else if (i == K_) {
+        if (c < d_) {
+          e.c += a[c] * p_.goal[c];
         } else {
-          e.cols.push_back(col_T);
+          e.cols.push_back(model_.col_T);
           e.vals.push_back(a[c]);
         }
       } else {
-        e.cols.push_back(point_col[i] + c);
+        e.cols.push_back(model_.point_col[i] + c);
         e.vals.push_back(a[c]);
       }
     }
     return e;
-  };
+  }
 
   // Speed rows (the planner's own, internal::speedLimit) and t non-decreasing
   // on every segment: dir . (x_(i+1) - x_i) - cap (t_(i+1) - t_i) <= 0.
-  for (int i = 0; i < K; ++i) {
-    for (const VecX& dir : p.speed.dirs) {
-      VecX a(d + 1);
-      a.head(d) = dir;
-      a[d] = -p.speed.cap;
-      Affine hi = expr(i + 1, a, 0.0), lo = expr(i, a, 0.0);
-      for (double& v : lo.vals) v = -v;
-      hi.cols.insert(hi.cols.end(), lo.cols.begin(), lo.cols.end());
-      hi.vals.insert(hi.vals.end(), lo.vals.begin(), lo.vals.end());
-      if (hi.cols.empty()) continue;  // K = 1 never: T is a column
-      m.addRow(hi.cols, hi.vals, -COIN_DBL_MAX, lo.c - hi.c);
-    }
-    if (i >= 1) {
-      m.addRow({i + 1 == K ? col_T : point_col[i + 1] + d, point_col[i] + d}, {1.0, -1.0}, 0.0,
-               COIN_DBL_MAX);
-    }
-  }
-
-  // Face choices. warm_y: the warm start's value of each binary.
-  std::vector<double> warm_values;
-  auto faceValueAt = [&](const SpaceTimeFace& f, int i) { return f.eval(warm_points[i]); };
-  int binaries = 0;
-  for (int i = 0; i < K; ++i) {
-    for (const PieceUse& use : form.pieces) {
-      const auto& faces = p.pieces[use.piece].faces;
-      // The faces this segment may use: those that can hold at its fixed
-      // endpoints (the start; the goal at some T in [t_lo, t_ub]).
-      std::vector<int> options_k;  // index into use.faces
-      for (int k = 0; k < static_cast<int>(use.faces.size()); ++k) {
-        const SpaceTimeFace& f = faces[use.faces[k]];
-        bool ok = true;
-        if (i == 0) ok = ok && f.eval(p.start) >= -kOptionTolerance;
-        if (i + 1 == K) {
-          VecX zg(d + 1);
-          zg.head(d) = p.goal;
-          zg[d] = f.a[d] >= 0.0 ? t_ub : t_lo;
-          ok = ok && f.eval(zg) >= -kOptionTolerance;
-        }
-        if (ok) options_k.push_back(k);
+  void addSegmentRows() {
+    Milp& m = model_.m;
+    const std::vector<int>& point_col = model_.point_col;
+    for (int i = 0; i < K_; ++i) {
+      for (const VecX& dir : p_.speed.dirs) {
+        VecX a(d_ + 1);
+        a.head(d_) = dir;
+        a[d_] = -p_.speed.cap;
+        Affine hi = expr(i + 1, a, 0.0), lo = expr(i, a, 0.0);
+        for (double& v : lo.vals) v = -v;
+        hi.cols.insert(hi.cols.end(), lo.cols.begin(), lo.cols.end());
+        hi.vals.insert(hi.vals.end(), lo.vals.begin(), lo.vals.end());
+        if (hi.cols.empty()) continue;  // K = 1 never: T is a column
+        m.addRow(hi.cols, hi.vals, -COIN_DBL_MAX, lo.c - hi.c);
       }
-      if (options_k.empty()) {
-        return fail(PlanStatus::kInfeasible,
-                    "no plan with " + std::to_string(K) + " segments: segment " + std::to_string(i) +
-                        " can pass no face of obstacle " + sc.obstacles[p.pieces[use.piece].obstacle].id);
-      }
-      // The row a . z + b + M (1 - y) >= 0 at each variable endpoint, M the
-      // face's minimum over the endpoint's range (0: the row always holds).
-      auto faceRows = [&](int k, int y_col) {
-        const SpaceTimeFace& f = faces[use.faces[k]];
-        for (int e : {i, i + 1}) {
-          if (e == 0) continue;  // the start: checked above
-          Affine a = expr(e, f.a, f.b);
-          if (a.cols.empty()) continue;  // constant (a static face at the goal): filtered above
-          double lo = use.region_min[k];
-          if (e == K) {
-            VecX zg(d + 1);
-            zg.head(d) = p.goal;
-            zg[d] = f.a[d] >= 0.0 ? t_lo : t_ub;
-            lo = f.eval(zg);
-          }
-          const double M = y_col < 0 ? 0.0 : std::max(0.0, -lo);
-          if (y_col >= 0 && M == 0.0) continue;  // holds everywhere this endpoint can be
-          if (y_col >= 0) {
-            a.cols.push_back(y_col);
-            a.vals.push_back(-M);
-          }
-          m.addRow(a.cols, a.vals, -a.c - M, COIN_DBL_MAX);
-        }
-      };
-      if (options_k.size() == 1) {
-        faceRows(options_k[0], -1);
-        continue;
-      }
-      std::vector<int> y_cols;
-      int warm_pick = -1;
-      double warm_best = -kForever;
-      for (int k : options_k) {
-        const int y = m.addCol(0.0, 1.0, 0.0, true,
-                               "y" + std::to_string(i) + "_" + std::to_string(use.piece) + "_" +
-                                   std::to_string(use.faces[k]));
-        y_cols.push_back(y);
-        ++binaries;
-        faceRows(k, y);
-        if (!warm_points.empty()) {
-          const SpaceTimeFace& f = faces[use.faces[k]];
-          const double v = std::min(faceValueAt(f, i), faceValueAt(f, i + 1));
-          if (v > warm_best) {
-            warm_best = v;
-            warm_pick = y;
-          }
-        }
-      }
-      m.addRow(y_cols, std::vector<double>(y_cols.size(), 1.0), 1.0, 1.0);
-      if (!warm_points.empty()) {
-        warm_values.resize(m.cols(), 0.0);
-        warm_values[warm_pick] = 1.0;
+      if (i >= 1) {
+        m.addRow({i + 1 == K_ ? model_.col_T : point_col[i + 1] + d_, point_col[i] + d_}, {1.0, -1.0}, 0.0,
+                 COIN_DBL_MAX);
       }
     }
   }
-  out.stats["exact_binaries"] = binaries;
-  out.stats["exact_rows"] = m.rows();
 
-  OsiClpSolverInterface solver;
+  // The faces of `use` segment i may use: those that can hold at its fixed
+  // endpoints (the start; the goal at some T in [t_lo, t_ub]), as indices
+  // into use.faces.
+  std::vector<int> faceOptions(int i, const PieceUse& use) const {
+    const auto& faces = p_.pieces[use.piece].faces;
+    std::vector<int> options;
+    for (int k = 0; k < static_cast<int>(use.faces.size()); ++k) {
+      const SpaceTimeFace& f = faces[use.faces[k]];
+      bool ok = true;
+      if (i == 0) ok = ok && f.eval(p_.start) >= -kOptionTolerance;
+      if (i + 1 == K_) {
+        VecX zg(d_ + 1);
+        zg.head(d_) = p_.goal;
+        zg[d_] = f.a[d_] >= 0.0 ? t_ub_ : t_lo_;
+        ok = ok && f.eval(zg) >= -kOptionTolerance;
+      }
+      if (ok) options.push_back(k);
+    }
+    return options;
+  }
+
+  // The row a . z + b + M (1 - y) >= 0 at each variable endpoint of segment
+  // i, for face use.faces[k] and its binary y_col (-1: the only choice), M
+  // the face's minimum over the endpoint's range (0: the row always holds).
+  void addFaceRows(int i, const PieceUse& use, int k, int y_col) {
+    const SpaceTimeFace& f = p_.pieces[use.piece].faces[use.faces[k]];
+    for (int e : {i, i + 1}) {
+      if (e == 0) continue;  // the start: checked by faceOptions
+      Affine a = expr(e, f.a, f.b);
+      if (a.cols.empty()) continue;  // constant (a static face at the goal): filtered by faceOptions
+      double lo = use.region_min[k];
+      if (e == K_) {
+        VecX zg(d_ + 1);
+        zg.head(d_) = p_.goal;
+        zg[d_] = f.a[d_] >= 0.0 ? t_lo_ : t_ub_;
+        lo = f.eval(zg);
+      }
+      const double M = y_col < 0 ? 0.0 : std::max(0.0, -lo);
+      if (y_col >= 0 && M == 0.0) continue;  // holds everywhere this endpoint can be
+      if (y_col >= 0) {
+        a.cols.push_back(y_col);
+        a.vals.push_back(-M);
+      }
+      model_.m.addRow(a.cols, a.vals, -a.c - M, COIN_DBL_MAX);
+    }
+  }
+
+  // Segment i passes piece `use` by one of its faces: a binary per face with
+  // sum 1 (none where one face is the only choice). False when no face can.
+  bool addFaceChoice(int i, const PieceUse& use, std::string& why_not) {
+    const std::vector<int> options = faceOptions(i, use);
+    if (options.empty()) {
+      why_not = "no plan with " + std::to_string(K_) + " segments: segment " + std::to_string(i) +
+                " can pass no face of obstacle " + sc_.obstacles[p_.pieces[use.piece].obstacle].id;
+      return false;
+    }
+    if (options.size() == 1) {
+      addFaceRows(i, use, options[0], -1);
+      return true;
+    }
+    Milp& m = model_.m;
+    std::vector<int> y_cols;
+    int warm_pick = -1;
+    double warm_best = -kForever;
+    for (int k : options) {
+      const int y = m.addCol(0.0, 1.0, 0.0, true,
+                             "y" + std::to_string(i) + "_" + std::to_string(use.piece) + "_" +
+                                 std::to_string(use.faces[k]));
+      y_cols.push_back(y);
+      ++model_.binaries;
+      addFaceRows(i, use, k, y);
+      if (!warm_points_.empty()) {
+        // The warm start's pick: the face it is farthest outside of at both ends.
+        const SpaceTimeFace& f = p_.pieces[use.piece].faces[use.faces[k]];
+        const double v = std::min(f.eval(warm_points_[i]), f.eval(warm_points_[i + 1]));
+        if (v > warm_best) {
+          warm_best = v;
+          warm_pick = y;
+        }
+      }
+    }
+    m.addRow(y_cols, std::vector<double>(y_cols.size(), 1.0), 1.0, 1.0);
+    if (!warm_points_.empty()) {
+      model_.warm_values.resize(m.cols(), 0.0);
+      model_.warm_values[warm_pick] = 1.0;
+    }
+    return true;
+  }
+
+  const Scenario& sc_;
+  const Problem& p_;
+  const Formulation& form_;
+  const std::vector<VecX>& warm_points_;
+  const int K_, d_;
+  const double t_lo_, t_ub_;
+  Model model_;
+};
+
+// The pieces the model needs and the warm start's points (empty: none) on
+// K + 1 points, with the t_ub they were chosen for.
+struct WarmStart {
+  Formulation form;
+  std::vector<VecX> points;
+  double t_ub = 0.0;
+};
+
+// With a warm start every better plan arrives by its arrival, which bounds
+// every waypoint's time and so the big-Ms; without, the horizon does.
+WarmStart prepareWarmStart(const Problem& p, const Plan& warm, int K) {
+  WarmStart out;
+  out.t_ub = p.horizon;
+  const bool have_warm = warm.status == PlanStatus::kSolved && static_cast<int>(warm.trajectory.size()) - 1 <= K;
+  if (have_warm) {
+    out.t_ub = std::min(p.horizon, warm.arrivalTime() + kWarmSlack);
+    out.form = choosePieces(p, out.t_ub);
+    if (!out.form.region_empty) out.points = faceSeparated(p, out.form, warm.trajectory);
+    if (out.points.empty() || static_cast<int>(out.points.size()) - 1 > K) {
+      out.points.clear();
+      out.t_ub = p.horizon;
+    }
+  }
+  if (out.points.empty()) out.form = choosePieces(p, out.t_ub);
+  return out;
+}
+
+// The model in Clp, with its integer columns and names.
+void loadModel(const Milp& m, OsiClpSolverInterface& solver) {
   solver.messageHandler()->setLogLevel(0);
   {
     const CoinPackedMatrix matrix(false, m.cols(), m.rows(), m.row_start.back(), m.row_vals.data(),
@@ -425,28 +452,40 @@ Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& optio
     if (m.integer[c]) solver.setInteger(c);
     solver.setColName(c, m.names[c]);
   }
-  const OsiClpSolverInterface pristine(solver);  // for the polishing LP below
+}
 
-  // The warm start completed exactly: its face choices fixed, the LP left
-  // over solved, so that Cbc gets a solution that is feasible to LP
-  // accuracy (the planner's points meet the rows only to rounding).
-  std::vector<double> warm_solution;
-  double warm_objective = 0.0;
-  if (!warm_points.empty()) {
-    warm_values.resize(m.cols(), 0.0);
-    OsiClpSolverInterface lp(pristine);
-    lp.messageHandler()->setLogLevel(0);
-    for (int c = 0; c < m.cols(); ++c) {
-      if (m.integer[c]) lp.setColBounds(c, warm_values[c], warm_values[c]);
-    }
-    lp.initialSolve();
-    if (lp.isProvenOptimal()) {
-      warm_solution.assign(lp.getColSolution(), lp.getColSolution() + m.cols());
-      warm_objective = lp.getObjValue();
+// The LP left over with every binary fixed to `values` (rounded): its
+// solution, or nothing when it has none.
+std::optional<std::vector<double>> fixedFacesLp(const OsiClpSolverInterface& pristine, const Milp& m,
+                                                const std::vector<double>& values, double* objective) {
+  OsiClpSolverInterface lp(pristine);
+  lp.messageHandler()->setLogLevel(0);
+  for (int c = 0; c < m.cols(); ++c) {
+    if (m.integer[c]) {
+      const double r = std::round(values[c]);
+      lp.setColBounds(c, r, r);
     }
   }
-  out.stats["exact_warm_start"] = warm_solution.empty() ? 0.0 : 1.0;
+  lp.initialSolve();
+  if (!lp.isProvenOptimal()) return std::nullopt;
+  if (objective != nullptr) *objective = lp.getObjValue();
+  return std::vector<double>(lp.getColSolution(), lp.getColSolution() + m.cols());
+}
 
+// What branch and bound left.
+struct CbcOutcome {
+  std::vector<double> best;  // empty: no solution found
+  bool proven_infeasible = false;
+  bool proven_optimal = false;  // and the search completed, not stopped on time
+  double best_possible = 0.0;
+  double nodes = 0.0;
+  double seconds = 0.0;
+};
+
+// Cbc on the model, from the completed warm start if there is one
+// (`warm_solution` empty: none), within `time_limit_s` of `t0`.
+CbcOutcome runCbc(const OsiClpSolverInterface& solver, const std::vector<double>& warm_solution,
+                  double warm_objective, std::chrono::steady_clock::time_point t0, double time_limit_s) {
   const auto milp_t0 = std::chrono::steady_clock::now();
   CbcModel model(solver);
   model.setLogLevel(0);
@@ -482,56 +521,39 @@ Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& optio
   CbcHeuristicFPump pump(model);
   if (warm_solution.empty()) model.addHeuristic(&pump);
   model.setUseElapsedTime(true);
-  const double budget = std::max(kMinMilpSeconds, options.time_limit_s - seconds());
-  model.setMaximumSeconds(budget);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  model.setMaximumSeconds(std::max(kMinMilpSeconds, time_limit_s - elapsed));
   model.initialSolve();
   if (!warm_solution.empty()) {
     // The incumbent and cutoff Cbc starts from (CbcModel::setBestSolution).
-    model.setBestSolution(warm_solution.data(), m.cols(), warm_objective, true);
+    model.setBestSolution(warm_solution.data(), static_cast<int>(warm_solution.size()), warm_objective, true);
   }
   model.branchAndBound();
-  out.stats["exact_milp_seconds"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - milp_t0).count();
-  out.stats["exact_nodes"] = model.getNodeCount();
 
-  const double* best = model.bestSolution();
-  if (best == nullptr) {
-    if (model.isProvenInfeasible()) {
-      return fail(PlanStatus::kInfeasible, "no collision-free plan with " + std::to_string(K) +
-                                               " segments within the horizon (proved by the MILP)");
-    }
-    return fail(PlanStatus::kFailed, "the " + std::to_string(K) +
-                                         "-segment MILP found no plan within the time limit");
-  }
+  CbcOutcome out;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - milp_t0).count();
+  out.nodes = model.getNodeCount();
+  if (const double* best = model.bestSolution()) out.best.assign(best, best + solver.getNumCols());
+  out.proven_infeasible = model.isProvenInfeasible();
+  // Cbc issue #364: it can claim optimality after a time stop.
+  out.proven_optimal = model.status() == 0 && model.isProvenOptimal() && !model.isSecondsLimitReached();
+  out.best_possible = model.getBestPossibleObjValue();
+  return out;
+}
 
-  // Polish: fix the chosen faces and solve the LP left over, so that the
-  // waypoints satisfy the rows to LP accuracy rather than with Cbc's
-  // integrality slack (a binary 1e-6 off times M would be a real overlap).
-  std::vector<double> x(best, best + m.cols());
-  {
-    OsiClpSolverInterface lp(pristine);
-    lp.messageHandler()->setLogLevel(0);
-    for (int c = 0; c < m.cols(); ++c) {
-      if (m.integer[c]) {
-        const double r = std::round(x[c]);
-        lp.setColBounds(c, r, r);
-      }
-    }
-    lp.initialSolve();
-    if (lp.isProvenOptimal()) {
-      const double* s = lp.getColSolution();
-      x.assign(s, s + m.cols());
-    }
-  }
+// The plan's trajectory from the MILP's columns: start, z_1..z_(K-1) and
+// (goal, T), without the zero-length segments of a plan that needs fewer.
+Trajectory milpTrajectory(const Problem& p, const Model& model, const std::vector<double>& x, int K) {
+  const int d = p.dim;
   std::vector<VecX> points{p.start};
   for (int i = 1; i < K; ++i) {
     VecX z(d + 1);
-    for (int c = 0; c <= d; ++c) z[c] = x[point_col[i] + c];
+    for (int c = 0; c <= d; ++c) z[c] = x[model.point_col[i] + c];
     points.push_back(z);
   }
   VecX zk(d + 1);
   zk.head(d) = p.goal;
-  zk[d] = x[col_T];
+  zk[d] = x[model.col_T];
   points.push_back(zk);
 
   Trajectory tr;
@@ -542,6 +564,109 @@ Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& optio
     if (!tr.empty() && w.t - tr.back().t <= 1e-12 && (w.x - tr.back().x).norm() <= 1e-12) continue;
     tr.push_back(w);
   }
+  return tr;
+}
+
+// The warm start completed exactly: its face choices (model.warm_values)
+// fixed, the LP left over solved, so that Cbc gets a solution that is
+// feasible to LP accuracy (the planner's points meet the rows only to
+// rounding). Empty when that LP has no solution.
+std::vector<double> completeWarmStart(const OsiClpSolverInterface& pristine, Model& model, double& objective) {
+  model.warm_values.resize(model.m.cols(), 0.0);
+  std::optional<std::vector<double>> x = fixedFacesLp(pristine, model.m, model.warm_values, &objective);
+  return x ? std::move(*x) : std::vector<double>{};
+}
+
+// A solved plan's bounds and gaps: Cbc's bound holds for K-segment plans;
+// the free-space bound holds for those too, so the larger is still valid
+// for them. Proved: the search completed and Cbc's bound meets the plan.
+void addBounds(const CbcOutcome& cbc, double lower_bound, Plan& out) {
+  const double arrival = out.arrivalTime();
+  const double exact_bound = std::min(arrival, std::max(cbc.best_possible, lower_bound));
+  const bool proved = cbc.proven_optimal && arrival - exact_bound <= kProvedGap * std::max(1.0, arrival);
+  out.stats["exact_proved"] = proved ? 1.0 : 0.0;
+  out.stats["exact_lower_bound"] = exact_bound;
+  out.stats["mip_gap"] = arrival > 0.0 ? (arrival - exact_bound) / arrival : 0.0;
+  out.stats["lower_bound"] = lower_bound;
+  out.stats["optimality_gap"] = arrival > 0.0 ? (arrival - lower_bound) / arrival : 0.0;
+}
+
+}  // namespace
+
+PlannerOptions warmStartOptions(const PlannerOptions& options) {
+  PlannerOptions warm = options;
+  warm.exact_segments = 0;
+  warm.time_limit_s = kWarmShare * options.time_limit_s;
+  return warm;
+}
+
+Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& options,
+               std::chrono::steady_clock::time_point t0, Plan out, const Plan& warm) {
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const int K = options.exact_segments;
+  out.stats["exact_segments"] = K;
+  auto fail = [&](PlanStatus status, std::string why) {
+    out.status = status;
+    out.reason = std::move(why);
+    out.stats["plan_seconds"] = seconds();
+    return out;
+  };
+  if (p.objective != ObjectiveType::kMinTime) {
+    return fail(PlanStatus::kFailed, "--exact solves objective min_time only");
+  }
+  const double lower_bound = arrivalLowerBound(sc);
+
+  // Warm start: the normal planner's plan, if it fits into K segments.
+  out.stats["exact_warm_arrival"] = warm.status == PlanStatus::kSolved ? warm.arrivalTime() : 0.0;
+  WarmStart start = prepareWarmStart(p, warm, K);
+  out.stats["exact_pieces_used"] = static_cast<double>(start.form.pieces.size());
+  out.stats["exact_pieces_pruned"] = static_cast<double>(start.form.pruned);
+  const double t_lo = std::max(p.t_start, p.t_goal_min);
+  if (start.form.region_empty || t_lo > start.t_ub) {
+    return fail(PlanStatus::kInfeasible, "no motion from the start reaches the goal within the horizon");
+  }
+  // Pad a shorter warm start by repeating its last point (zero-length segments).
+  while (!start.points.empty() && static_cast<int>(start.points.size()) < K + 1) {
+    start.points.push_back(start.points.back());
+  }
+
+  std::string why_not;
+  std::optional<Model> built = ModelBuilder(sc, p, start.form, start.points, K, t_lo, start.t_ub).build(why_not);
+  if (!built) return fail(PlanStatus::kInfeasible, why_not);
+  Model& model = *built;
+  const Milp& m = model.m;
+  out.stats["exact_binaries"] = model.binaries;
+  out.stats["exact_rows"] = m.rows();
+
+  OsiClpSolverInterface solver;
+  loadModel(m, solver);
+  const OsiClpSolverInterface pristine(solver);  // for the polishing LP below
+
+  double warm_objective = 0.0;
+  const std::vector<double> warm_solution =
+      start.points.empty() ? std::vector<double>{} : completeWarmStart(pristine, model, warm_objective);
+  out.stats["exact_warm_start"] = warm_solution.empty() ? 0.0 : 1.0;
+
+  const CbcOutcome cbc = runCbc(solver, warm_solution, warm_objective, t0, options.time_limit_s);
+  out.stats["exact_milp_seconds"] = cbc.seconds;
+  out.stats["exact_nodes"] = cbc.nodes;
+  if (cbc.best.empty()) {
+    if (cbc.proven_infeasible) {
+      return fail(PlanStatus::kInfeasible, "no collision-free plan with " + std::to_string(K) +
+                                               " segments within the horizon (proved by the MILP)");
+    }
+    return fail(PlanStatus::kFailed, "the " + std::to_string(K) +
+                                         "-segment MILP found no plan within the time limit");
+  }
+
+  // Polish: fix the chosen faces and solve the LP left over, so that the
+  // waypoints satisfy the rows to LP accuracy rather than with Cbc's
+  // integrality slack (a binary 1e-6 off times M would be a real overlap).
+  std::vector<double> x = cbc.best;
+  if (auto polished = fixedFacesLp(pristine, m, x, nullptr)) x = std::move(*polished);
+  Trajectory tr = milpTrajectory(p, model, x, K);
   const CheckReport check = checkTrajectory(sc, tr);
   if (!check.valid) {
     return fail(PlanStatus::kFailed, "the MILP's plan fails the exact checker: " +
@@ -550,19 +675,7 @@ Plan planExact(const Scenario& sc, const Problem& p, const PlannerOptions& optio
 
   out.status = PlanStatus::kSolved;
   out.trajectory = std::move(tr);
-  const double arrival = out.arrivalTime();
-  // Cbc's bound holds for K-segment plans; the free-space bound holds for
-  // those too, so the larger is still valid for them.
-  const double exact_bound = std::min(arrival, std::max(model.getBestPossibleObjValue(), lower_bound));
-  // Proved: the search completed, not stopped on time (Cbc issue #364: it
-  // can claim optimality after a time stop), and Cbc's bound meets the plan.
-  const bool proved = model.status() == 0 && model.isProvenOptimal() && !model.isSecondsLimitReached() &&
-                      arrival - exact_bound <= kProvedGap * std::max(1.0, arrival);
-  out.stats["exact_proved"] = proved ? 1.0 : 0.0;
-  out.stats["exact_lower_bound"] = exact_bound;
-  out.stats["mip_gap"] = arrival > 0.0 ? (arrival - exact_bound) / arrival : 0.0;
-  out.stats["lower_bound"] = lower_bound;
-  out.stats["optimality_gap"] = arrival > 0.0 ? (arrival - lower_bound) / arrival : 0.0;
+  addBounds(cbc, lower_bound, out);
   out.stats["plan_seconds"] = seconds();
   return out;
 }

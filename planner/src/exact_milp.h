@@ -11,10 +11,16 @@
 
 namespace stplan::planner::internal {
 
+/// The options of the normal planner's run whose plan is the warm start of
+/// `plan --exact K`: no MILP, a quarter of the time limit.
+PlannerOptions warmStartOptions(const PlannerOptions& options);
+
 /// Solves `plan --exact K` (K = options.exact_segments > 0) on the problem
 /// plan() built for `scenario` (overrides applied). `out` holds what plan()
 /// has filled in so far (name, objective, horizon, obstacle_pieces); `t0`
-/// is when plan() started (the time limit covers the whole call).
+/// is when plan() started (the time limit covers the whole call). `warm` is
+/// plan()'s own plan under warmStartOptions() (min_time only): the MILP's
+/// first incumbent if it fits into K segments.
 ///
 /// The model: waypoints z_1..z_(K-1) and the arrival T (z_0 = start,
 /// z_K = (goal, T)); for every segment and every obstacle piece that can
@@ -35,6 +41,6 @@ namespace stplan::planner::internal {
 /// exact_nodes, exact_warm_start (1/0), exact_warm_arrival, exact_milp_seconds.
 /// A solved plan passed checkTrajectory().
 Plan planExact(const Scenario& scenario, const Problem& problem, const PlannerOptions& options,
-               std::chrono::steady_clock::time_point t0, Plan out);
+               std::chrono::steady_clock::time_point t0, Plan out, const Plan& warm);
 
 }  // namespace stplan::planner::internal

@@ -183,7 +183,12 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     return out;
   }
 
-  if (options.exact_segments > 0) return internal::planExact(sc, problem, options, t0, std::move(out));
+  if (options.exact_segments > 0) {
+    // The MILP's warm start: this planner's plan (the MILP solves min_time only).
+    Plan warm;
+    if (problem.objective == ObjectiveType::kMinTime) warm = plan(sc, internal::warmStartOptions(options));
+    return internal::planExact(sc, problem, options, t0, std::move(out), warm);
+  }
 
   internal::SearchLimits limits;
   limits.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
