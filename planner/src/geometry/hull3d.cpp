@@ -258,47 +258,43 @@ double pointFaceDistance(const VecX& q, const Face& face, const std::vector<VecX
   return best;
 }
 
-HullResult convexHull3d(const std::vector<VecX>& input) {
-  for (const VecX& p : input) {
-    if (p.size() != 3) throw GeometryError("polytope: vertices must have 3 coordinates");
-  }
-  double scale = 1.0;
-  for (const VecX& p : input) scale = std::max(scale, p.cwiseAbs().maxCoeff());
-  const double eps = 1e-9 * scale;
-  // Drop repeated points.
-  std::vector<Vec3> pts;
-  for (const VecX& p : input) {
-    const Vec3 q = v3(p);
-    bool seen = false;
-    for (const Vec3& o : pts) seen = seen || (o - q).norm() <= eps;
-    if (!seen) pts.push_back(q);
-  }
-  const std::size_t n = pts.size();
-  if (n < 4) throw GeometryError("polytope: needs at least 4 distinct vertices");
+namespace {
 
-  // As in the brute force, a face plane is the plane of a point triple (not
-  // collinear) with every point within eps on its inner side; the earliest
-  // triple (in index order) of the points on a face gives its plane, and the
-  // faces come in the order of those triples.
-  //
+// A face plane found from a point triple, the key of the brute force's order.
+struct Found {
+  std::array<std::size_t, 3> triple;
+  Plane plane;
+};
+
+// The rules of the brute force, on the distinct points and their eps: which
+// triples give face planes, which planes hold or cover a Quickhull facet,
+// and a face's vertex loop.
+class FaceRules {
+ public:
+  FaceRules(const std::vector<Vec3>& pts, double eps) : pts_(pts), eps_(eps), n_(pts.size()) {}
+
   // |cross| is the longest side times the least height: the triple is
   // collinear when that height is within eps. (The former code compared
   // |cross| with eps * scale, which at 1e6 m refused bodies under ~30 m.)
-  auto collinear = [&](std::size_t i, std::size_t j, std::size_t k, double len) {
-    const double side = std::max({(pts[j] - pts[i]).norm(), (pts[k] - pts[i]).norm(), (pts[k] - pts[j]).norm()});
-    return len <= eps * side;
-  };
-  auto triplePlane = [&](std::size_t i, std::size_t j, std::size_t k, Plane& pl) {
-    Vec3 normal = (pts[j] - pts[i]).cross(pts[k] - pts[i]);
+  bool collinear(std::size_t i, std::size_t j, std::size_t k, double len) const {
+    const double side =
+        std::max({(pts_[j] - pts_[i]).norm(), (pts_[k] - pts_[i]).norm(), (pts_[k] - pts_[j]).norm()});
+    return len <= eps_ * side;
+  }
+
+  // The plane of a triple (not collinear) with every point within eps on its
+  // inner side, oriented outwards; false when there is none.
+  bool triplePlane(std::size_t i, std::size_t j, std::size_t k, Plane& pl) const {
+    Vec3 normal = (pts_[j] - pts_[i]).cross(pts_[k] - pts_[i]);
     const double len = normal.norm();
     if (collinear(i, j, k, len)) return false;
     normal /= len;
-    double offset = -normal.dot(pts[i]);
+    double offset = -normal.dot(pts_[i]);
     bool below = true, above = true;
-    for (const Vec3& p : pts) {
+    for (const Vec3& p : pts_) {
       const double s = normal.dot(p) + offset;
-      below = below && s <= eps;
-      above = above && s >= -eps;
+      below = below && s <= eps_;
+      above = above && s >= -eps_;
       if (!below && !above) return false;
     }
     if (!below) {
@@ -307,65 +303,53 @@ HullResult convexHull3d(const std::vector<VecX>& input) {
     }
     pl = {normal, offset};
     return true;
-  };
-  struct Found {
-    std::array<std::size_t, 3> triple;
-    Plane plane;
-  };
-  // Near-exact facets (tol far below eps, far above rounding): every point is
-  // then within eps below each facet's plane, so that plane holds it and is
-  // a face plane of the brute force; the faces within eps are merged below.
-  std::vector<Facet> facets = Quickhull(pts, eps, 1e-3 * eps).run();
-  // Large facets first: their planes are well conditioned, and the small
-  // ones then mostly lie on a face already found.
-  std::vector<double> area(facets.size());
-  for (std::size_t f = 0; f < facets.size(); ++f) {
-    const auto& v = facets[f].v;
-    area[f] = (pts[v[1]] - pts[v[0]]).cross(pts[v[2]] - pts[v[0]]).norm();
   }
-  std::vector<std::size_t> order(facets.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
-  auto holds = [&](const Plane& pl, const Facet& f) {
+
+  // The plane faces the way of facet f and has its corners within eps.
+  bool holds(const Plane& pl, const Facet& f) const {
     if (pl.normal.dot(f.normal) <= 0.0) return false;
     for (int v : f.v) {
-      if (std::abs(pl.normal.dot(pts[v]) + pl.offset) > eps) return false;
+      if (std::abs(pl.normal.dot(pts_[v]) + pl.offset) > eps_) return false;
     }
     return true;
-  };
-  auto fitsFacet = [&](std::size_t i, std::size_t j, std::size_t k, const Facet& f) {
-    Vec3 normal = (pts[j] - pts[i]).cross(pts[k] - pts[i]);
+  }
+
+  // The triple's plane passes within 2 eps of f's corners (a cheap test
+  // before triplePlane's O(n) one).
+  bool fitsFacet(std::size_t i, std::size_t j, std::size_t k, const Facet& f) const {
+    Vec3 normal = (pts_[j] - pts_[i]).cross(pts_[k] - pts_[i]);
     const double len = normal.norm();
     if (collinear(i, j, k, len)) return false;
     normal /= len;
     for (int v : f.v) {
-      if (std::abs(normal.dot(pts[v] - pts[i])) > 2.0 * eps) return false;
+      if (std::abs(normal.dot(pts_[v] - pts_[i])) > 2.0 * eps_) return false;
     }
     return true;
-  };
-  auto same = [&](const Plane& p, const Plane& q) {
-    return (p.normal - q.normal).norm() <= 1e-9 && std::abs(p.offset - q.offset) <= eps;
-  };
+  }
+
+  bool same(const Plane& p, const Plane& q) const {
+    return (p.normal - q.normal).norm() <= 1e-9 && std::abs(p.offset - q.offset) <= eps_;
+  }
+
   // The first triple (in index order) among the points near t whose plane
-  // holds t and repeats no kept plane of an earlier triple.
-  std::vector<std::size_t> cand;
-  auto search = [&](const Facet& t, const std::vector<Found>& kept, std::vector<Found>& out) {
+  // holds t and repeats no kept plane of an earlier triple, onto `out`.
+  void search(const Facet& t, const std::vector<Found>& kept, std::vector<Found>& out) {
     // A plane through other points of the face may tilt by up to ~2 eps.
-    cand.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(t.normal.dot(pts[i]) + t.offset) <= 4.0 * eps) cand.push_back(i);
+    cand_.clear();
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (std::abs(t.normal.dot(pts_[i]) + t.offset) <= 4.0 * eps_) cand_.push_back(i);
     }
     // Cheap tests before the O(n) one; the budget only bites on inputs so
     // degenerate that no triple fits.
     int budget = 2000;
-    for (std::size_t a = 0; a < cand.size() && budget > 0; ++a) {
-      for (std::size_t b = a + 1; b < cand.size() && budget > 0; ++b) {
-        for (std::size_t c = b + 1; c < cand.size() && budget > 0; ++c) {
-          if (!fitsFacet(cand[a], cand[b], cand[c], t)) continue;
+    for (std::size_t a = 0; a < cand_.size() && budget > 0; ++a) {
+      for (std::size_t b = a + 1; b < cand_.size() && budget > 0; ++b) {
+        for (std::size_t c = b + 1; c < cand_.size() && budget > 0; ++c) {
+          if (!fitsFacet(cand_[a], cand_[b], cand_[c], t)) continue;
           --budget;
-          const std::array<std::size_t, 3> triple{cand[a], cand[b], cand[c]};
+          const std::array<std::size_t, 3> triple{cand_[a], cand_[b], cand_[c]};
           Plane pl;
-          if (!triplePlane(cand[a], cand[b], cand[c], pl) || !holds(pl, t)) continue;
+          if (!triplePlane(cand_[a], cand_[b], cand_[c], pl) || !holds(pl, t)) continue;
           if (std::any_of(kept.begin(), kept.end(),
                           [&](const Found& k) { return k.triple < triple && same(k.plane, pl); })) {
             continue;
@@ -375,21 +359,111 @@ HullResult convexHull3d(const std::vector<VecX>& input) {
         }
       }
     }
-  };
-  // Each facet gets a plane that holds it; then the planes are deduplicated
-  // in triple order as the brute force did. A facet whose plane was dropped
-  // for repeating an earlier one that does not hold it searches again, as
-  // the brute force would have gone on to a later triple.
+  }
+
+  // A face's corners: the points within eps of its plane, counter-clockwise
+  // about the outward normal (2D hull by angle, then pruning).
+  std::vector<std::size_t> cornersOf(const Plane& pl) const {
+    std::vector<std::size_t> on;
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (std::abs(pl.normal.dot(pts_[i]) + pl.offset) <= eps_) on.push_back(i);
+    }
+    Vec3 c = Vec3::Zero();
+    for (std::size_t i : on) c += pts_[i];
+    c /= static_cast<double>(on.size());
+    // The angle origin is the first point off the centroid: the former code
+    // took on[0] even when it was the centroid, and then sorted by noise.
+    std::size_t first = 0;
+    while (first + 1 < on.size() && (pts_[on[first]] - c).norm() <= eps_) ++first;
+    const Vec3 u = (pts_[on[first]] - c).normalized();
+    const Vec3 w = pl.normal.cross(u);
+    auto angle = [&](std::size_t i) {
+      const Vec3 d = pts_[i] - c;
+      return std::atan2(d.dot(w), d.dot(u));
+    };
+    std::sort(on.begin(), on.end(), [&](std::size_t a, std::size_t b) { return angle(a) < angle(b); });
+    bool pruned = true;
+    while (pruned && on.size() > 3) {
+      pruned = false;
+      for (std::size_t i = 0; i < on.size(); ++i) {
+        const Vec3& a = pts_[on[(i + on.size() - 1) % on.size()]];
+        const Vec3& b = pts_[on[i]];
+        const Vec3& d = pts_[on[(i + 1) % on.size()]];
+        // b within eps of the chord a-d (or inside it) is no corner.
+        if ((b - a).cross(d - b).dot(pl.normal) <= eps_ * (d - a).norm()) {
+          on.erase(on.begin() + static_cast<long>(i));
+          pruned = true;
+          break;
+        }
+      }
+    }
+    return on;
+  }
+
+  // The face of plane pl with corners `loop` covers facet t (within eps).
+  bool covers(const Plane& pl, const std::vector<std::size_t>& loop, const Facet& t) const {
+    if (pl.normal.dot(t.normal) <= 0.0) return false;
+    for (int v : t.v) {
+      if (std::abs(pl.normal.dot(pts_[v]) + pl.offset) > 2.0 * eps_) return false;
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const Vec3& a = pts_[loop[i]];
+        const Vec3& b = pts_[loop[(i + 1) % loop.size()]];
+        if ((b - a).cross(pts_[v] - a).dot(pl.normal) < -eps_ * (b - a).norm()) return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const std::vector<Vec3>& pts_;
+  const double eps_;
+  const std::size_t n_;
+  std::vector<std::size_t> cand_;  // search()'s buffer
+};
+
+// The input without repeated points (within eps); throws on a bad input.
+std::vector<Vec3> distinctPoints(const std::vector<VecX>& input, double eps) {
+  std::vector<Vec3> pts;
+  for (const VecX& p : input) {
+    const Vec3 q = v3(p);
+    bool seen = false;
+    for (const Vec3& o : pts) seen = seen || (o - q).norm() <= eps;
+    if (!seen) pts.push_back(q);
+  }
+  if (pts.size() < 4) throw GeometryError("polytope: needs at least 4 distinct vertices");
+  return pts;
+}
+
+// Large facets first: their planes are well conditioned, and the small
+// ones then mostly lie on a face already found.
+std::vector<std::size_t> largestFirst(const std::vector<Vec3>& pts, const std::vector<Facet>& facets) {
+  std::vector<double> area(facets.size());
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto& v = facets[f].v;
+    area[f] = (pts[v[1]] - pts[v[0]]).cross(pts[v[2]] - pts[v[0]]).norm();
+  }
+  std::vector<std::size_t> order(facets.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
+  return order;
+}
+
+// Each facet gets a plane that holds it; then the planes are deduplicated
+// in triple order as the brute force did. A facet whose plane was dropped
+// for repeating an earlier one that does not hold it searches again, as
+// the brute force would have gone on to a later triple. The kept planes.
+std::vector<Found> facePlanes(FaceRules& rules, const std::vector<Facet>& facets,
+                              const std::vector<std::size_t>& order) {
   std::vector<Found> found, kept;
   for (int round = 0; round < 8; ++round) {
     std::vector<Found> fresh;
     for (std::size_t f : order) {
       const Facet& t = facets[f];
-      auto holdsT = [&](const Found& x) { return holds(x.plane, t); };
+      auto holdsT = [&](const Found& x) { return rules.holds(x.plane, t); };
       if (std::any_of(kept.begin(), kept.end(), holdsT) || std::any_of(fresh.begin(), fresh.end(), holdsT)) {
         continue;
       }
-      search(t, kept, fresh);
+      rules.search(t, kept, fresh);
     }
     if (fresh.empty()) break;
     found.insert(found.end(), fresh.begin(), fresh.end());
@@ -399,89 +473,46 @@ HullResult convexHull3d(const std::vector<VecX>& input) {
                 found.end());
     kept.clear();
     for (const Found& x : found) {
-      if (std::none_of(kept.begin(), kept.end(), [&](const Found& k) { return same(k.plane, x.plane); })) {
+      if (std::none_of(kept.begin(), kept.end(), [&](const Found& k) { return rules.same(k.plane, x.plane); })) {
         kept.push_back(x);
       }
     }
   }
-  // A face's corners: the points within eps of its plane, counter-clockwise
-  // about the outward normal (2D hull by angle, then pruning).
-  auto cornersOf = [&](const Plane& pl) {
-    std::vector<std::size_t> on;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(pl.normal.dot(pts[i]) + pl.offset) <= eps) on.push_back(i);
-    }
-    Vec3 c = Vec3::Zero();
-    for (std::size_t i : on) c += pts[i];
-    c /= static_cast<double>(on.size());
-    // The angle origin is the first point off the centroid: the former code
-    // took on[0] even when it was the centroid, and then sorted by noise.
-    std::size_t first = 0;
-    while (first + 1 < on.size() && (pts[on[first]] - c).norm() <= eps) ++first;
-    const Vec3 u = (pts[on[first]] - c).normalized();
-    const Vec3 w = pl.normal.cross(u);
-    auto angle = [&](std::size_t i) {
-      const Vec3 d = pts[i] - c;
-      return std::atan2(d.dot(w), d.dot(u));
-    };
-    std::sort(on.begin(), on.end(), [&](std::size_t a, std::size_t b) { return angle(a) < angle(b); });
-    bool pruned = true;
-    while (pruned && on.size() > 3) {
-      pruned = false;
-      for (std::size_t i = 0; i < on.size(); ++i) {
-        const Vec3& a = pts[on[(i + on.size() - 1) % on.size()]];
-        const Vec3& b = pts[on[i]];
-        const Vec3& d = pts[on[(i + 1) % on.size()]];
-        // b within eps of the chord a-d (or inside it) is no corner.
-        if ((b - a).cross(d - b).dot(pl.normal) <= eps * (d - a).norm()) {
-          on.erase(on.begin() + static_cast<long>(i));
-          pruned = true;
-          break;
-        }
-      }
-    }
-    return on;
-  };
-  std::vector<std::vector<std::size_t>> loops;
-  for (const Found& k : kept) loops.push_back(cornersOf(k.plane));
-  // Where points are coplanar only in parts (within eps), no face plane may
-  // hold a facet; it is enough that a face's loop covers it (within eps).
-  // Else the brute force would have left a hole in the surface: the facet's
-  // own plane is added as a face, even if it repeats another.
-  auto covers = [&](const Plane& pl, const std::vector<std::size_t>& loop, const Facet& t) {
-    if (pl.normal.dot(t.normal) <= 0.0) return false;
-    for (int v : t.v) {
-      if (std::abs(pl.normal.dot(pts[v]) + pl.offset) > 2.0 * eps) return false;
-      for (std::size_t i = 0; i < loop.size(); ++i) {
-        const Vec3& a = pts[loop[i]];
-        const Vec3& b = pts[loop[(i + 1) % loop.size()]];
-        if ((b - a).cross(pts[v] - a).dot(pl.normal) < -eps * (b - a).norm()) return false;
-      }
-    }
-    return true;
-  };
+  return kept;
+}
+
+// Where points are coplanar only in parts (within eps), no face plane may
+// hold a facet; it is enough that a face's loop covers it (within eps).
+// Else the brute force would have left a hole in the surface: the facet's
+// own plane is added as a face (to `kept` and its loop to `loops`), even if
+// it repeats another.
+void coverEveryFacet(const FaceRules& rules, const std::vector<Facet>& facets, const std::vector<std::size_t>& order,
+                     std::vector<Found>& kept, std::vector<std::vector<std::size_t>>& loops) {
   for (std::size_t f : order) {
     const Facet& t = facets[f];
     bool covered = false;
-    for (std::size_t k = 0; k < kept.size() && !covered; ++k) covered = holds(kept[k].plane, t);
-    for (std::size_t k = 0; k < kept.size() && !covered; ++k) covered = covers(kept[k].plane, loops[k], t);
+    for (std::size_t k = 0; k < kept.size() && !covered; ++k) covered = rules.holds(kept[k].plane, t);
+    for (std::size_t k = 0; k < kept.size() && !covered; ++k) covered = rules.covers(kept[k].plane, loops[k], t);
     if (covered) continue;
     std::array<std::size_t, 3> triple{static_cast<std::size_t>(t.v[0]), static_cast<std::size_t>(t.v[1]),
                                       static_cast<std::size_t>(t.v[2])};
     std::sort(triple.begin(), triple.end());
     Plane pl;
-    if (triplePlane(triple[0], triple[1], triple[2], pl) && holds(pl, t)) {
+    if (rules.triplePlane(triple[0], triple[1], triple[2], pl) && rules.holds(pl, t)) {
       kept.push_back({triple, pl});
-      loops.push_back(cornersOf(pl));
+      loops.push_back(rules.cornersOf(pl));
     }
   }
+}
+
+// The faces in triple order, each vertex numbered where it first appears.
+HullResult hullOf(const std::vector<Vec3>& pts, const std::vector<Found>& kept,
+                  const std::vector<std::vector<std::size_t>>& loops) {
   std::vector<std::size_t> rank(kept.size());
   std::iota(rank.begin(), rank.end(), 0);
   std::stable_sort(rank.begin(), rank.end(), [&](std::size_t x, std::size_t y) { return kept[x].triple < kept[y].triple; });
-  if (kept.size() < 4) throw GeometryError("polytope: vertices are flat (zero volume)");
-
   HullResult out;
-  std::vector<int> index_of(n, -1);
+  std::vector<int> index_of(pts.size(), -1);
   for (std::size_t k : rank) {
     const Plane& pl = kept[k].plane;
     Face face;
@@ -500,6 +531,36 @@ HullResult convexHull3d(const std::vector<VecX>& input) {
     out.faces.push_back(face);
   }
   return out;
+}
+
+}  // namespace
+
+HullResult convexHull3d(const std::vector<VecX>& input) {
+  for (const VecX& p : input) {
+    if (p.size() != 3) throw GeometryError("polytope: vertices must have 3 coordinates");
+  }
+  double scale = 1.0;
+  for (const VecX& p : input) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  const double eps = 1e-9 * scale;
+  const std::vector<Vec3> pts = distinctPoints(input, eps);
+
+  // As in the brute force, a face plane is the plane of a point triple (not
+  // collinear) with every point within eps on its inner side; the earliest
+  // triple (in index order) of the points on a face gives its plane, and the
+  // faces come in the order of those triples.
+  //
+  // Near-exact facets (tol far below eps, far above rounding): every point is
+  // then within eps below each facet's plane, so that plane holds it and is
+  // a face plane of the brute force; the faces within eps are merged below.
+  const std::vector<Facet> facets = Quickhull(pts, eps, 1e-3 * eps).run();
+  const std::vector<std::size_t> order = largestFirst(pts, facets);
+  FaceRules rules(pts, eps);
+  std::vector<Found> kept = facePlanes(rules, facets, order);
+  std::vector<std::vector<std::size_t>> loops;
+  for (const Found& k : kept) loops.push_back(rules.cornersOf(k.plane));
+  coverEveryFacet(rules, facets, order, kept, loops);
+  if (kept.size() < 4) throw GeometryError("polytope: vertices are flat (zero volume)");
+  return hullOf(pts, kept, loops);
 }
 
 }  // namespace stplan::planner::internal
