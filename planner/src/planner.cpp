@@ -131,9 +131,12 @@ std::optional<internal::SearchResult> fallbacks(const internal::Problem& problem
   auto list = [](const auto& a) { return std::vector<double>(std::begin(a), std::end(a)); };
   if (auto plan = improvedLatticePlan(problem, list(kLatticeSpacings), limits, accept, counts)) return plan;
   const std::vector<double> spacings = problem.dim == 2 ? list(kReachSpacings2d) : std::vector<double>{kReachSpacing3d};
+  internal::Budget budget;
+  budget.deadline = limits.deadline;
+  budget.should_stop = limits.should_stop;
   for (double fraction : spacings) {
     const internal::ReachResult reach =
-        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.deadline);
+        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, budget);
     if (!reach.empties) continue;
     internal::SearchResult proof;
     proof.status = internal::SearchStatus::kExhausted;

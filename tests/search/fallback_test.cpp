@@ -46,8 +46,10 @@ internal::Problem problemOf(const Scenario& sc) {
   return p;
 }
 
-std::chrono::steady_clock::time_point inAMinute() {
-  return std::chrono::steady_clock::now() + std::chrono::minutes(1);
+internal::Budget inAMinute() {
+  internal::Budget b;
+  b.deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  return b;
 }
 
 internal::LatticeLimits unlimited() {

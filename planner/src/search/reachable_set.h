@@ -4,8 +4,7 @@
 // exhausting a cell graph of thousands of cells).
 #pragma once
 
-#include <chrono>
-
+#include "search/budget.h"
 #include "search/problem.h"
 
 namespace stplan::planner::internal {
@@ -21,8 +20,9 @@ struct ReachResult {
 /// some piece's open interior holds entirely at the new time. Sound: a
 /// cell is dropped only when no point of it is free, so the true reachable
 /// set stays inside. Gives up (empties = false) after `max_work` cell and
-/// piece updates or at `deadline`.
+/// piece updates, when the budget's time is up or when it is interrupted
+/// (its node limit does not apply).
 ReachResult reachableSetEmpties(const Problem& problem, double spacing, double vmax, long max_work,
-                                std::chrono::steady_clock::time_point deadline);
+                                const Budget& budget);
 
 }  // namespace stplan::planner::internal
