@@ -39,6 +39,7 @@ add_library(stplan_planner
   src/search/budget.cpp
   src/search/problem.cpp
   src/search/sequence_lp.cpp
+  src/search/speed_rows.cpp
   src/search/transition.cpp
   src/search/cell_search.cpp
   src/search/lattice_search.cpp

@@ -20,6 +20,8 @@
 #include <coin/OsiClpSolverInterface.hpp>
 
 #include "lower_bound.h"
+#include "lp/row_matrix.h"
+#include "search/speed_rows.h"
 #include "stplan/planner/checker.h"
 
 namespace stplan::planner::internal {
@@ -46,13 +48,35 @@ constexpr double kProvedGap = 1e-6;
 // Cbc always gets at least this long (s), even if the warm start used it all.
 constexpr double kMinMilpSeconds = 0.05;
 
+// RowMatrix's bound for Clp: +-kInf are Coin's infinities.
+double coinBound(double v) {
+  if (v <= -RowMatrix::kInf) return -COIN_DBL_MAX;
+  if (v >= RowMatrix::kInf) return COIN_DBL_MAX;
+  return v;
+}
+
+// The rows' bounds for Clp.
+void coinBounds(const RowMatrix& rows, std::vector<double>& lo, std::vector<double>& hi) {
+  lo.resize(rows.rows());
+  hi.resize(rows.rows());
+  for (int r = 0; r < rows.rows(); ++r) {
+    lo[r] = coinBound(rows.lo[r]);
+    hi[r] = coinBound(rows.hi[r]);
+  }
+}
+
+// The rows as Coin's row-ordered matrix over n columns.
+CoinPackedMatrix coinMatrix(const RowMatrix& rows, int n) {
+  return CoinPackedMatrix(false, n, rows.rows(), rows.entries(), rows.vals.data(), rows.cols.data(),
+                          rows.start.data(), nullptr);
+}
+
 // The MILP in row form, handed to Osi in one piece.
 struct Milp {
   std::vector<double> col_lo, col_hi, cost;
   std::vector<char> integer;
   std::vector<std::string> names;
-  std::vector<int> row_start{0}, row_cols;
-  std::vector<double> row_vals, row_lo, row_hi;
+  RowMatrix row_matrix;
 
   int addCol(double lo, double hi, double c, bool is_int, std::string name) {
     col_lo.push_back(lo);
@@ -63,13 +87,9 @@ struct Milp {
     return static_cast<int>(col_lo.size()) - 1;
   }
   void addRow(const std::vector<int>& cols, const std::vector<double>& vals, double lo, double hi) {
-    row_cols.insert(row_cols.end(), cols.begin(), cols.end());
-    row_vals.insert(row_vals.end(), vals.begin(), vals.end());
-    row_start.push_back(static_cast<int>(row_cols.size()));
-    row_lo.push_back(lo);
-    row_hi.push_back(hi);
+    row_matrix.addRow(cols, vals, lo, hi);
   }
-  int rows() const { return static_cast<int>(row_lo.size()); }
+  int rows() const { return row_matrix.rows(); }
   int cols() const { return static_cast<int>(col_lo.size()); }
 };
 
@@ -98,27 +118,22 @@ class Region {
     }
     lo[d_] = p.t_start;
     hi[d_] = t_ub;
-    std::vector<int> starts{0}, cols;
-    std::vector<double> vals, rlo, rhi;
+    // For every direction: reachable from the start, dir . (x - start) <=
+    // cap (t - t_start), and able to reach the goal by t_ub, dir . (goal - x)
+    // <= cap (t_ub - t): the speed rows of start -> z and z -> (goal, t_ub).
+    VecX goal_by_t_ub(n);
+    goal_by_t_ub.head(d_) = p.goal;
+    goal_by_t_ub[d_] = t_ub;
+    const SegmentEnd z = SegmentEnd::columns(0, d_);
+    RowMatrix rows;
     for (const VecX& dir : p.speed.dirs) {
-      // dir . (x - start) <= cap (t - t_start)   and   dir . (goal - x) <= cap (t_ub - t)
-      for (double sign : {1.0, -1.0}) {
-        for (int c = 0; c < d_; ++c) {
-          cols.push_back(c);
-          vals.push_back(sign * dir[c]);
-        }
-        cols.push_back(d_);
-        vals.push_back(-sign * p.speed.cap);
-        starts.push_back(static_cast<int>(cols.size()));
-        rlo.push_back(-COIN_DBL_MAX);
-        const double dx = dir.dot(sign > 0 ? p.start.head(d_) : VecX(p.goal));
-        rhi.push_back(sign > 0 ? dx - p.speed.cap * p.t_start : -dx + p.speed.cap * t_ub);
-      }
+      addSpeedRow(p.speed, dir, SegmentEnd::fixed(p.start), z, rows);
+      addSpeedRow(p.speed, dir, z, SegmentEnd::fixed(goal_by_t_ub), rows);
     }
-    const CoinPackedMatrix m(false, n, static_cast<int>(rlo.size()), starts.back(), vals.data(),
-                             cols.data(), starts.data(), nullptr);
+    std::vector<double> rlo, rhi;
+    coinBounds(rows, rlo, rhi);
     lp_.messageHandler()->setLogLevel(0);
-    lp_.loadProblem(m, lo.data(), hi.data(), zero.data(), rlo.data(), rhi.data());
+    lp_.loadProblem(coinMatrix(rows, n), lo.data(), hi.data(), zero.data(), rlo.data(), rhi.data());
     lp_.initialSolve();
     empty_ = !lp_.isProvenOptimal();
   }
@@ -290,28 +305,18 @@ class ModelBuilder {
     return e;
   }
 
+  // Point i of the plan as a segment end: the start, the waypoint's columns
+  // or the goal at T.
+  SegmentEnd end(int i) const {
+    if (i == 0) return SegmentEnd::fixed(p_.start);
+    if (i == K_) return SegmentEnd::at(p_.goal, model_.col_T);
+    return SegmentEnd::columns(model_.point_col[i], model_.point_col[i] + d_);
+  }
+
   // Speed rows (the planner's own, internal::speedLimit) and t non-decreasing
-  // on every segment: dir . (x_(i+1) - x_i) - cap (t_(i+1) - t_i) <= 0.
+  // on every segment, as in the sequence LP.
   void addSegmentRows() {
-    Milp& m = model_.m;
-    const std::vector<int>& point_col = model_.point_col;
-    for (int i = 0; i < K_; ++i) {
-      for (const VecX& dir : p_.speed.dirs) {
-        VecX a(d_ + 1);
-        a.head(d_) = dir;
-        a[d_] = -p_.speed.cap;
-        Affine hi = expr(i + 1, a, 0.0), lo = expr(i, a, 0.0);
-        for (double& v : lo.vals) v = -v;
-        hi.cols.insert(hi.cols.end(), lo.cols.begin(), lo.cols.end());
-        hi.vals.insert(hi.vals.end(), lo.vals.begin(), lo.vals.end());
-        if (hi.cols.empty()) continue;  // K = 1 never: T is a column
-        m.addRow(hi.cols, hi.vals, -COIN_DBL_MAX, lo.c - hi.c);
-      }
-      if (i >= 1) {
-        m.addRow({i + 1 == K_ ? model_.col_T : point_col[i + 1] + d_, point_col[i] + d_}, {1.0, -1.0}, 0.0,
-                 COIN_DBL_MAX);
-      }
-    }
+    for (int i = 0; i < K_; ++i) internal::addSegmentRows(p_.speed, end(i), end(i + 1), model_.m.row_matrix);
   }
 
   // The faces of `use` segment i may use: those that can hold at its fixed
@@ -357,7 +362,7 @@ class ModelBuilder {
         a.cols.push_back(y_col);
         a.vals.push_back(-M);
       }
-      model_.m.addRow(a.cols, a.vals, -a.c - M, COIN_DBL_MAX);
+      model_.m.addRow(a.cols, a.vals, -a.c - M, RowMatrix::kInf);
     }
   }
 
@@ -442,12 +447,10 @@ WarmStart prepareWarmStart(const Problem& p, const Plan& warm, int K) {
 // The model in Clp, with its integer columns and names.
 void loadModel(const Milp& m, OsiClpSolverInterface& solver) {
   solver.messageHandler()->setLogLevel(0);
-  {
-    const CoinPackedMatrix matrix(false, m.cols(), m.rows(), m.row_start.back(), m.row_vals.data(),
-                                  m.row_cols.data(), m.row_start.data(), nullptr);
-    solver.loadProblem(matrix, m.col_lo.data(), m.col_hi.data(), m.cost.data(), m.row_lo.data(),
-                       m.row_hi.data());
-  }
+  std::vector<double> row_lo, row_hi;
+  coinBounds(m.row_matrix, row_lo, row_hi);
+  solver.loadProblem(coinMatrix(m.row_matrix, m.cols()), m.col_lo.data(), m.col_hi.data(), m.cost.data(),
+                     row_lo.data(), row_hi.data());
   for (int c = 0; c < m.cols(); ++c) {
     if (m.integer[c]) solver.setInteger(c);
     solver.setColName(c, m.names[c]);

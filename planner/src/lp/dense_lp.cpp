@@ -45,11 +45,7 @@ void DenseLp::clear() {
   col_lo_.clear();
   col_hi_.clear();
   cost_.clear();
-  row_start_.assign(1, 0);
-  row_cols_.clear();
-  row_vals_.clear();
-  row_lo_.clear();
-  row_hi_.clear();
+  rows_.clear();
   row_abs_.clear();
   weight_.clear();
   state_.clear();
@@ -69,15 +65,9 @@ void DenseLp::clear() {
 }
 
 void DenseLp::addRow(const int* cols, const double* vals, int nnz, double lo, double hi) {
+  rows_.addRow(cols, vals, nnz, lo, hi);
   double sum_abs = 0.0;
-  for (int i = 0; i < nnz; ++i) {
-    row_cols_.push_back(cols[i]);
-    row_vals_.push_back(vals[i]);
-    sum_abs += std::fabs(vals[i]);
-  }
-  row_start_.push_back(static_cast<int>(row_cols_.size()));
-  row_lo_.push_back(lo);
-  row_hi_.push_back(hi);
+  for (int i = 0; i < nnz; ++i) sum_abs += std::fabs(vals[i]);
   row_abs_.push_back(sum_abs);
 }
 
@@ -93,8 +83,8 @@ void DenseLp::initBasis() {
     if (finite(col_hi_[j])) scale = std::max(scale, std::fabs(col_hi_[j]));
   }
   for (int i = 0; i < numRows(); ++i) {
-    if (finite(row_lo_[i])) scale = std::max(scale, std::fabs(row_lo_[i]));
-    if (finite(row_hi_[i])) scale = std::max(scale, std::fabs(row_hi_[i]));
+    if (finite(rows_.lo[i])) scale = std::max(scale, std::fabs(rows_.lo[i]));
+    if (finite(rows_.hi[i])) scale = std::max(scale, std::fabs(rows_.hi[i]));
   }
   const double big = kArtificialScale * scale;
   lo_ = col_lo_;
@@ -149,12 +139,12 @@ void DenseLp::initBasis() {
 double DenseLp::rhs(int id) const {
   const int k = id >> 1;
   if (k < n_) return (id & 1) ? -hi_[k] : lo_[k];
-  return (id & 1) ? -row_hi_[k - n_] : row_lo_[k - n_];
+  return (id & 1) ? -rows_.hi[k - n_] : rows_.lo[k - n_];
 }
 
 double DenseLp::rowActivity(int i) const {
   double a = 0.0;
-  for (int q = row_start_[i]; q < row_start_[i + 1]; ++q) a += row_vals_[q] * x_[row_cols_[q]];
+  for (int q = rows_.start[i]; q < rows_.start[i + 1]; ++q) a += rows_.vals[q] * x_[rows_.cols[q]];
   return a;
 }
 
@@ -187,8 +177,8 @@ void DenseLp::alphaOf(int id) {
   }
   alpha_.setZero();
   const int i = k - n_;
-  for (int q = row_start_[i]; q < row_start_[i + 1]; ++q) {
-    alpha_.noalias() += (sigma * row_vals_[q]) * W_.col(row_cols_[q]);
+  for (int q = rows_.start[i]; q < rows_.start[i + 1]; ++q) {
+    alpha_.noalias() += (sigma * rows_.vals[q]) * W_.col(rows_.cols[q]);
   }
 }
 
@@ -222,7 +212,7 @@ int DenseLp::price(double& violation) {
   }
   const int m = numRows();
   for (int i = 0; i < m; ++i) {
-    const double lo = row_lo_[i], hi = row_hi_[i], a = act_[i];
+    const double lo = rows_.lo[i], hi = rows_.hi[i], a = act_[i];
     const int st = state_[n_ + i];
     const int id = 2 * (n_ + i);
     if (lo - a > 0.0 && st != 0 && lo > -kInf) {
@@ -249,7 +239,7 @@ int DenseLp::firstViolated(double& violation, double xmax) const {
     }
   }
   for (int i = 0; i < numRows(); ++i) {
-    const double lo = row_lo_[i], hi = row_hi_[i];
+    const double lo = rows_.lo[i], hi = rows_.hi[i];
     if (lo <= -kInf && hi >= kInf) continue;
     const int st = state_[n_ + i];
     const double a = act_[i], scale = row_abs_[i] * xmax;
@@ -298,15 +288,15 @@ void DenseLp::updateWeights(int r, int p) {
   // One pass over the rows: weights, and the activities for the step dx_.
   const int m = numRows();
   for (int i = 0; i < m; ++i) {
-    const int begin = row_start_[i], end = row_start_[i + 1];
+    const int begin = rows_.start[i], end = rows_.start[i + 1];
     double move = 0.0;
-    for (int q = begin; q < end; ++q) move += row_vals_[q] * dx_[row_cols_[q]];
+    for (int q = begin; q < end; ++q) move += rows_.vals[q] * dx_[rows_.cols[q]];
     act_[i] += move;
     if (state_[n_ + i] >= 0) continue;
     double akp = 0.0, dot = 0.0;
     for (int q = begin; q < end; ++q) {
-      const double v = row_vals_[q];
-      const int c = row_cols_[q];
+      const double v = rows_.vals[q];
+      const int c = rows_.cols[q];
       akp += v * d_[c];
       dot += v * u_[c];
     }
@@ -323,8 +313,8 @@ double DenseLp::exactWeight(int k) {
   if (k < n_) {
     tmp_ = W_.col(k);
   } else {
-    for (int q = row_start_[k - n_]; q < row_start_[k - n_ + 1]; ++q) {
-      tmp_.noalias() += row_vals_[q] * W_.col(row_cols_[q]);
+    for (int q = rows_.start[k - n_]; q < rows_.start[k - n_ + 1]; ++q) {
+      tmp_.noalias() += rows_.vals[q] * W_.col(rows_.cols[q]);
     }
   }
   double w = k >= n_ ? 1.0 : 0.0;
@@ -376,8 +366,8 @@ double DenseLp::flipRange(int id) const {
     lo = col_lo_[k];
     hi = col_hi_[k];
   } else {
-    lo = row_lo_[k - n_];
-    hi = row_hi_[k - n_];
+    lo = rows_.lo[k - n_];
+    hi = rows_.hi[k - n_];
   }
   return finite(lo) && finite(hi) && hi >= lo ? hi - lo : -1.0;
 }
@@ -469,8 +459,8 @@ bool DenseLp::refactor() {
     if (k < n_) {
       M_(k, i) = sigma;
     } else {
-      for (int q = row_start_[k - n_]; q < row_start_[k - n_ + 1]; ++q) {
-        M_(row_cols_[q], i) += sigma * row_vals_[q];
+      for (int q = rows_.start[k - n_]; q < rows_.start[k - n_ + 1]; ++q) {
+        M_(rows_.cols[q], i) += sigma * rows_.vals[q];
       }
     }
   }
@@ -497,8 +487,8 @@ bool DenseLp::refine() {
     if (k < n_) {
       tmp_[k] -= v;
     } else {
-      for (int q = row_start_[k - n_]; q < row_start_[k - n_ + 1]; ++q) {
-        tmp_[row_cols_[q]] -= v * row_vals_[q];
+      for (int q = rows_.start[k - n_]; q < rows_.start[k - n_ + 1]; ++q) {
+        tmp_[rows_.cols[q]] -= v * rows_.vals[q];
       }
     }
   }
@@ -537,7 +527,7 @@ DenseLp::Status DenseLp::solveEmpty() {
   x_.resize(0);
   objective_ = 0.0;
   for (int i = 0; i < numRows(); ++i) {
-    if (row_lo_[i] > kPrimalTol * std::fabs(row_lo_[i]) || row_hi_[i] < -kPrimalTol * std::fabs(row_hi_[i])) {
+    if (rows_.lo[i] > kPrimalTol * std::fabs(rows_.lo[i]) || rows_.hi[i] < -kPrimalTol * std::fabs(rows_.hi[i])) {
       return Status::kInfeasible;
     }
   }

@@ -34,13 +34,15 @@
 
 #include <Eigen/Dense>
 
+#include "lp/row_matrix.h"
+
 namespace stplan::planner::internal {
 
 class DenseLp {
  public:
   enum class Status { kOptimal, kInfeasible, kError };
 
-  static constexpr double kInf = 1e30;  ///< |bound| >= kInf: no bound
+  static constexpr double kInf = RowMatrix::kInf;  ///< |bound| >= kInf: no bound
 
   /// lo <= x <= hi, objective coefficient `cost` (minimised). Only before
   /// the first solve.
@@ -60,15 +62,11 @@ class DenseLp {
 
   // The stored problem (for the Clp fallback).
   int numCols() const { return static_cast<int>(col_lo_.size()); }
-  int numRows() const { return static_cast<int>(row_lo_.size()); }
+  int numRows() const { return rows_.rows(); }
   const std::vector<double>& colLo() const { return col_lo_; }
   const std::vector<double>& colHi() const { return col_hi_; }
   const std::vector<double>& cost() const { return cost_; }
-  const std::vector<int>& rowStart() const { return row_start_; }
-  const std::vector<int>& rowCols() const { return row_cols_; }
-  const std::vector<double>& rowVals() const { return row_vals_; }
-  const std::vector<double>& rowLo() const { return row_lo_; }
-  const std::vector<double>& rowHi() const { return row_hi_; }
+  const RowMatrix& rows() const { return rows_; }
 
  private:
   // Half-space ids: 2 * k + side, k < n a column bound, else row k - n;
@@ -95,8 +93,7 @@ class DenseLp {
 
   // Problem.
   std::vector<double> col_lo_, col_hi_, cost_;
-  std::vector<int> row_start_{0}, row_cols_;
-  std::vector<double> row_vals_, row_lo_, row_hi_;
+  RowMatrix rows_;
   std::vector<double> row_abs_;  // sum |g|
 
   // Solver state (kept between solves for the warm start).

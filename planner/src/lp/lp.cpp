@@ -67,6 +67,14 @@ void LinearProgram::addRow(const std::vector<int>& cols, const std::vector<doubl
   impl_->dense.addRow(cols.data(), vals.data(), static_cast<int>(cols.size()), lo, hi);
 }
 
+void LinearProgram::addRows(const RowMatrix& rows) {
+  for (int r = 0; r < rows.rows(); ++r) {
+    const int begin = rows.start[r];
+    impl_->dense.addRow(rows.cols.data() + begin, rows.vals.data() + begin, rows.start[r + 1] - begin, rows.lo[r],
+                        rows.hi[r]);
+  }
+}
+
 int LinearProgram::rows() const { return impl_->dense.numRows(); }
 
 void LinearProgram::useClpOnly() { impl_->use_clp = true; }
@@ -96,8 +104,8 @@ LinearProgram::Status LinearProgram::solveClp() {
   im.lo.resize(pending);
   im.hi.resize(pending);
   for (int i = 0; i < pending; ++i) {
-    im.lo[i] = coinBound(d.rowLo()[first + i]);
-    im.hi[i] = coinBound(d.rowHi()[first + i]);
+    im.lo[i] = coinBound(d.rows().lo[first + i]);
+    im.hi[i] = coinBound(d.rows().hi[first + i]);
   }
   if (!im.clp) {
     im.clp = std::make_unique<ClpSimplex>();
@@ -111,17 +119,17 @@ LinearProgram::Status LinearProgram::solveClp() {
       col_lo[j] = coinBound(d.colLo()[j]);
       col_hi[j] = coinBound(d.colHi()[j]);
     }
-    const CoinPackedMatrix matrix(false, n, pending, d.rowStart().back(), d.rowVals().data(), d.rowCols().data(),
-                                  d.rowStart().data(), nullptr);
+    const CoinPackedMatrix matrix(false, n, pending, d.rows().start.back(), d.rows().vals.data(), d.rows().cols.data(),
+                                  d.rows().start.data(), nullptr);
     m.loadProblem(matrix, col_lo.data(), col_hi.data(), d.cost().data(), im.lo.data(), im.hi.data());
     m.dual();
   } else if (pending > 0) {
     // Row starts relative to the first pending row.
-    std::vector<int> starts(d.rowStart().begin() + first, d.rowStart().end());
+    std::vector<int> starts(d.rows().start.begin() + first, d.rows().start.end());
     const int base = starts.front();
     for (int& s : starts) s -= base;
-    im.clp->addRows(pending, im.lo.data(), im.hi.data(), starts.data(), d.rowCols().data() + base,
-                    d.rowVals().data() + base);
+    im.clp->addRows(pending, im.lo.data(), im.hi.data(), starts.data(), d.rows().cols.data() + base,
+                    d.rows().vals.data() + base);
     im.clp->dual();  // starts from the basis of the previous solve
   }
   im.clp_rows = d.numRows();

@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "lp/row_matrix.h"
+
 namespace stplan::planner::internal {
 
 class LinearProgram {
@@ -24,6 +26,8 @@ class LinearProgram {
   int addColumn(double lo, double hi, double cost);
   /// Adds lo <= sum vals[i] * x[cols[i]] <= hi (use +-kInf for one side).
   void addRow(const std::vector<int>& cols, const std::vector<double>& vals, double lo, double hi);
+  /// Adds every row of `rows`, in order.
+  void addRows(const RowMatrix& rows);
 
   Status solve();
   const std::vector<double>& solution() const { return solution_; }
@@ -35,7 +39,7 @@ class LinearProgram {
   /// Whether Clp solved (or will solve) this program.
   bool usesClp() const;
 
-  static constexpr double kInf = 1e30;
+  static constexpr double kInf = RowMatrix::kInf;
   /// Beyond this many columns the O(n^2) pivots lose to Clp's sparse ones.
   static constexpr int kMaxDenseColumns = 400;
 

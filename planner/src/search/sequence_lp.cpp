@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lp/lp.h"
+#include "search/speed_rows.h"
 
 namespace stplan::planner::internal {
 
@@ -47,84 +48,43 @@ Layout addColumns(const Problem& p, int k, LinearProgram& lp) {
   return at;
 }
 
-// Row buffers, reused (thousands of these LPs per plan).
+// The buffers of one face row, reused (thousands of these LPs per plan).
 struct RowBuffer {
   std::vector<int> cols;
   std::vector<double> vals;
 };
 
-// Speed rows for segment i -> i+1 (i = 0..k; point k+1 is (goal, T)):
-//   dir . (x_{i+1} - x_i) - cap (t_{i+1} - t_i) <= 0
-// and, from the second segment on, t non-decreasing.
-void addSegmentRows(const Problem& p, const Layout& at, const VecX& from, LinearProgram& lp, RowBuffer& row) {
-  const int d = at.d, k = at.k;
-  const double inf = LinearProgram::kInf;
-  std::vector<int>& cols = row.cols;
-  std::vector<double>& vals = row.vals;
-  for (int i = 0; i <= k; ++i) {
-    for (const VecX& dir : p.speed.dirs) {
-      cols.clear();
-      vals.clear();
-      double rhs = 0.0;
-      for (int c = 0; c < d; ++c) {
-        if (dir[c] == 0.0) continue;
-        if (i + 1 <= k) {
-          cols.push_back(at.xCol(i + 1, c));
-          vals.push_back(dir[c]);
-        } else {
-          rhs -= dir[c] * p.goal[c];
-        }
-        if (i >= 1) {
-          cols.push_back(at.xCol(i, c));
-          vals.push_back(-dir[c]);
-        } else {
-          rhs += dir[c] * from[c];
-        }
-      }
-      cols.push_back(at.tCol(i + 1));
-      vals.push_back(-p.speed.cap);
-      if (i >= 1) {
-        cols.push_back(at.tCol(i));
-        vals.push_back(p.speed.cap);
-      } else {
-        rhs -= p.speed.cap * from[d];
-      }
-      lp.addRow(cols, vals, -inf, rhs);
-    }
-    // Time never runs backwards (implied by the per-axis rows, not by all).
-    if (i >= 1) {
-      cols.assign({at.tCol(i + 1), at.tCol(i)});
-      vals.assign({1.0, -1.0});
-      lp.addRow(cols, vals, 0.0, inf);
-    }
+// Speed rows for segment i -> i+1 (i = 0..k; point 0 is `from`, point k+1
+// is (goal, T)), each followed by its time row where it has one.
+void addMotionRows(const Problem& p, const Layout& at, const VecX& from, RowMatrix& rows) {
+  for (int i = 0; i <= at.k; ++i) {
+    const SegmentEnd a = i == 0 ? SegmentEnd::fixed(from) : SegmentEnd::columns(at.xCol(i, 0), at.tCol(i));
+    const SegmentEnd b =
+        i == at.k ? SegmentEnd::at(p.goal, at.col_T) : SegmentEnd::columns(at.xCol(i + 1, 0), at.tCol(i + 1));
+    addSegmentRows(p.speed, a, b, rows);
   }
 }
 
 // Length rows of the distance objectives: len_i >= dir . (x_{i+1} - x_i).
-void addLengthRows(const Problem& p, const Layout& at, const VecX& from, LinearProgram& lp, RowBuffer& row) {
+void addLengthRows(const Problem& p, const Layout& at, const VecX& from, RowMatrix& rows) {
   const int d = at.d, k = at.k;
-  std::vector<int>& cols = row.cols;
-  std::vector<double>& vals = row.vals;
   for (int i = 0; i <= k; ++i) {
     for (const VecX& dir : p.length_dirs) {
-      cols.assign({at.col_len + i});
-      vals.assign({1.0});
+      rows.add(at.col_len + i, 1.0);
       double rhs = 0.0;
       for (int c = 0; c < d; ++c) {
         if (i + 1 <= k) {
-          cols.push_back(at.xCol(i + 1, c));
-          vals.push_back(-dir[c]);
+          rows.add(at.xCol(i + 1, c), -dir[c]);
         } else {
           rhs += dir[c] * p.goal[c];
         }
         if (i >= 1) {
-          cols.push_back(at.xCol(i, c));
-          vals.push_back(dir[c]);
+          rows.add(at.xCol(i, c), dir[c]);
         } else {
           rhs -= dir[c] * from[c];
         }
       }
-      lp.addRow(cols, vals, rhs, LinearProgram::kInf);
+      rows.closeRow(rhs, RowMatrix::kInf);
     }
   }
 }
@@ -224,9 +184,11 @@ SequenceLp solveSequenceLp(const Problem& p, const VecX& from, const std::vector
   const int k = static_cast<int>(cells.size()) - 1;  // waypoints z_1..z_k
   LinearProgram lp;
   const Layout at = addColumns(p, k, lp);
+  RowMatrix rows;
+  addMotionRows(p, at, from, rows);
+  if (at.col_len >= 0) addLengthRows(p, at, from, rows);
+  lp.addRows(rows);
   RowBuffer row;
-  addSegmentRows(p, at, from, lp, row);
-  if (at.col_len >= 0) addLengthRows(p, at, from, lp, row);
 
   SequenceLp out;
   FaceRows face_rows(p, at, lp, row, hints.size() + 8);

@@ -7,6 +7,7 @@
 
 #include "lp/lp.h"
 #include "lp/small_feasibility.h"
+#include "search/speed_rows.h"
 
 namespace stplan::planner::internal {
 
@@ -34,14 +35,15 @@ bool regionFeasible(const Problem& p, const std::vector<std::pair<int, int>>& fa
     h.b = -face.b;
     hs.push_back(h);
   }
-  for (const VecX& dir : p.speed.dirs) {  // reachable: cap (t - t0) - dir . (x - x0) >= 0
+  // Reachable: the speed rows of the segment from the start to z = (x, t),
+  // dir . (x - x0) - cap (t - t0) <= rhs, as half-spaces -row >= -rhs.
+  thread_local RowMatrix reach;
+  reach.clear();
+  addSegmentRows(p.speed, SegmentEnd::fixed(p.start), SegmentEnd::columns(0, d), reach);
+  for (int r = 0; r < reach.rows(); ++r) {
     HalfSpace h;
-    h.b = p.speed.cap * p.start[d];
-    for (int c = 0; c < d; ++c) {
-      h.a[c] = -dir[c];
-      h.b -= dir[c] * p.start[c];
-    }
-    h.a[d] = p.speed.cap;
+    for (int q = reach.start[r]; q < reach.start[r + 1]; ++q) h.a[reach.cols[q]] = -reach.vals[q];
+    h.b = 0.0 - reach.hi[r];  // not -hi: a zero bound stays +0
     hs.push_back(h);
   }
   std::array<double, kMaxSmallDim> lo{}, hi{};
