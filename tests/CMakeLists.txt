@@ -34,7 +34,7 @@ stplan_test(test_lp
 # The sequence LP's moves and the lattice and reachable-set fallbacks
 # (internal headers of planner/src/search).
 stplan_test(test_search
-  SOURCES search/fallback_test.cpp search/sequence_lp_test.cpp
+  SOURCES search/fallback_test.cpp search/sequence_lp_test.cpp search/speed_rows_test.cpp
   LIBS stplan_planner stplan_lp stplan_fields stplan_io)
 stplan_test(test_planner
   SOURCES planner/planner_test.cpp planner/golden_test.cpp
