@@ -24,6 +24,9 @@ struct SegmentEnd {
   static SegmentEnd fixed(const VecX& z) { return {-1, -1, z.data(), z[z.size() - 1]}; }
   /// A fixed position (the goal) reached at the time in column t_col.
   static SegmentEnd at(const VecX& x, int t_col) { return {-1, t_col, x.data(), 0.0}; }
+  // The end keeps a pointer: no temporaries.
+  static SegmentEnd fixed(VecX&&) = delete;
+  static SegmentEnd at(VecX&&, int) = delete;
 };
 
 /// Appends the row dir . (x_b - x_a) - cap (t_b - t_a) <= 0 of one direction
