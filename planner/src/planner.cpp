@@ -133,7 +133,7 @@ std::optional<internal::SearchResult> fallbacks(const internal::Problem& problem
   const std::vector<double> spacings = problem.dim == 2 ? list(kReachSpacings2d) : std::vector<double>{kReachSpacing3d};
   for (double fraction : spacings) {
     const internal::ReachResult reach =
-        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.budget.deadline);
+        internal::reachableSetEmpties(problem, fraction * extent(problem), vmax, kReachWork, limits.budget);
     if (!reach.empties) continue;
     internal::SearchResult proof;
     proof.status = internal::SearchStatus::kExhausted;
@@ -183,7 +183,12 @@ Plan plan(const Scenario& scenario, const PlannerOptions& options) {
     return out;
   }
 
-  if (options.exact_segments > 0) return internal::planExact(sc, problem, options, t0, std::move(out));
+  if (options.exact_segments > 0) {
+    // The MILP's warm start: this planner's plan (the MILP solves min_time only).
+    Plan warm;
+    if (problem.objective == ObjectiveType::kMinTime) warm = plan(sc, internal::warmStartOptions(options));
+    return internal::planExact(sc, problem, options, t0, std::move(out), warm);
+  }
   if (sc.objective.type == ObjectiveType::kFixedTime) {
     // No valid plan arrives before the lower bound, so none arrives at an
     // earlier final_time (the checker allows 1e-6 s): a proof, where the
