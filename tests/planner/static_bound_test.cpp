@@ -226,6 +226,25 @@ TEST(StaticBound, IsThePlannersLowerBoundForMinTime) {
   EXPECT_NEAR(p.stats.at("optimality_gap"), (p.arrivalTime() - p.stats.at("lower_bound")) / p.arrivalTime(), 1e-12);
 }
 
+TEST(StaticBound, GivesUpOnAHugeGraphRatherThanTakingLong) {
+  // 3000 static boxes and a disc robot: 36000 nodes, beyond the work the
+  // bound may take after a plan; it claims nothing.
+  Scenario sc = io::parseScenario(scenario2d("[]", R"(, "radius": 0.05)", "[0.25, 0.25]"));
+  sc.robot.goal = vec({29.75, 24.75});
+  sc.workspace.min = vec({0, 0});
+  sc.workspace.max = vec({30, 25});
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 50; ++j) {
+      sc.obstacles.push_back({"b" + std::to_string(i * 50 + j), ShapeKind::kBox,
+                              ConvexPolytope::box(vec({0.5 * i + 0.5, 0.5 * j + 0.5}), vec({0.1, 0.1})), {}});
+    }
+  }
+  EXPECT_FALSE(staticArrivalBound(sc));
+  // A tenth of them is searched.
+  sc.obstacles.erase(sc.obstacles.begin() + 300, sc.obstacles.end());
+  EXPECT_TRUE(staticArrivalBound(sc));
+}
+
 TEST(StaticBound, FixedTimeBeforeTheWayRoundIsInfeasible) {
   // 25 moving obstacles and a static wall from the floor to y = 8 between
   // start and goal: final_time after the straight line but before the way

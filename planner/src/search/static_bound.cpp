@@ -31,6 +31,11 @@ constexpr double kDeep = 1e-9;
 // The checker allows 1e-12 m beyond vmax * dt per segment: this covers
 // plans of up to 1000 segments.
 constexpr double kSegmentAllowance = 1e-9;
+// Vertex-polygon and node-pair tests before the bound gives up and claims
+// nothing (about 0.1-0.3 s): it runs after every solved min-time plan,
+// outside the planner's time limit. The mazes and polygon grids of
+// quality_bench (up to 354 obstacles) need at most 4e6.
+constexpr long kWorkLimit = 60'000'000;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -254,7 +259,10 @@ std::optional<double> staticPathLength(const Scenario& sc, double disc, bool cir
   const Vec2 ws_hi = Vec2(sc.workspace.max[0], sc.workspace.max[1]) + grow;
 
   std::vector<Node> nodes{{Vec2(robot.start[0], robot.start[1])}, {Vec2(robot.goal[0], robot.goal[1])}};
+  long work = 0;
   for (std::size_t j = 0; j < polys.size(); ++j) {
+    work += static_cast<long>(polys[j].v.size() * polys.size());
+    if (work > kWorkLimit) return std::nullopt;
     for (std::size_t i = 0; i < polys[j].v.size(); ++i) {
       const Vec2& x = polys[j].v[i];
       // A shortest path bends only at vertices of the free space, so not
@@ -294,6 +302,8 @@ std::optional<double> staticPathLength(const Scenario& sc, double disc, bool cir
     closed[u] = 1;
     if (u == 1) return g[1];
     const Node& nu = nodes[u];
+    work += static_cast<long>(n);
+    if (work > kWorkLimit) return std::nullopt;
     for (std::size_t w = 1; w < n; ++w) {
       if (closed[w]) continue;
       const Node& nw = nodes[w];

@@ -26,7 +26,9 @@ bool neverMoves(const Obstacle& obstacle);
 /// Nothing in 3D (shortest paths among polyhedra bend on edges, not only at
 /// vertices), without static obstacles, or when the graph does not join
 /// start and goal (a solved plan is such a path, so that can only be a
-/// start or goal inside an obstacle: claim nothing then).
+/// start or goal inside an obstacle: claim nothing then), and when the
+/// graph is too large to search in about 0.1-0.3 s (thousands of static
+/// obstacles: it runs after the plan, outside the planner's time limit).
 std::optional<double> staticArrivalBound(const Scenario& scenario);
 
 /// The path's length (m, in the speed norm) around the static obstacles,
