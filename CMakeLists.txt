@@ -53,6 +53,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 
+include(cmake/StplanLibrary.cmake)
 add_subdirectory(planner)
 add_subdirectory(io)
 add_subdirectory(fields)

@@ -63,11 +63,6 @@ class Rng {
   std::uint64_t s_;
 };
 
-VecX pt(double x, double y) {
-  VecX p(2);
-  p << x, y;
-  return p;
-}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
@@ -251,7 +246,7 @@ void qualitySuite(const Settings& s) {
 // ---- maze-and-grid suite ----------------------------------------------------
 
 planner::Obstacle box(const std::string& id, double cx, double cy, double hx, double hy) {
-  return planner::Obstacle{id, planner::ShapeKind::kBox, planner::ConvexPolytope::box(pt(cx, cy), pt(hx, hy)), {}};
+  return planner::Obstacle{id, planner::ShapeKind::kBox, planner::ConvexPolytope::box(planner::vec2(cx, cy), planner::vec2(hx, hy)), {}};
 }
 
 // 5-10 boxes (0.3-0.4 m) that start at the given points, patrol back and
@@ -264,7 +259,7 @@ void addPatrols(planner::Scenario& sc, Rng& rng, const std::vector<VecX>& spots)
     const double half = rng.uniform(0.15, 0.2);
     planner::Obstacle ob = box("patrol" + std::to_string(k), at[0], at[1], half, half);
     const double speed = rng.uniform(0.5, 2.0) * sc.robot.vmax;
-    const VecX v = rng.integer(0, 1) ? pt(speed, 0) : pt(0, speed);
+    const VecX v = rng.integer(0, 1) ? planner::vec2(speed, 0) : planner::vec2(0, speed);
     const double d = rng.uniform(0.5, 2.0);
     for (int rounds = rng.integer(1, 3); rounds > 0; --rounds) {
       ob.motion.push_back({d, v});
@@ -278,10 +273,10 @@ void addPatrols(planner::Scenario& sc, Rng& rng, const std::vector<VecX>& spots)
 planner::Scenario baseScenario(const std::string& name, int n, std::uint64_t seed) {
   planner::Scenario sc;
   sc.name = name;
-  sc.workspace.min = pt(0, 0);
-  sc.workspace.max = pt(n, n);
-  sc.robot.start = pt(0.5, 0.5);
-  sc.robot.goal = pt(n - 0.5, n - 0.5);
+  sc.workspace.min = planner::vec2(0, 0);
+  sc.workspace.max = planner::vec2(n, n);
+  sc.robot.start = planner::vec2(0.5, 0.5);
+  sc.robot.goal = planner::vec2(n - 0.5, n - 0.5);
   sc.robot.vmax = 1.0;
   sc.robot.radius = seed % 2 ? 0.1 : 0.0;
   sc.robot.speed_norm = (seed / 2) % 2 ? planner::SpeedNorm::kTwo : planner::SpeedNorm::kInf;
@@ -347,7 +342,7 @@ planner::Scenario maze(int n, std::uint64_t seed) {
   std::vector<VecX> spots;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      if ((i > 1 || j > 1) && (i < n - 2 || j < n - 2)) spots.push_back(pt(i + 0.5, j + 0.5));
+      if ((i > 1 || j > 1) && (i < n - 2 || j < n - 2)) spots.push_back(planner::vec2(i + 0.5, j + 0.5));
   addPatrols(sc, rng, spots);
   return sc;
 }
@@ -359,7 +354,7 @@ planner::ConvexPolytope polygon(Rng& rng, double cx, double cy, double diameter)
   std::vector<VecX> v;
   for (int i = 0; i < k; ++i) {
     const double a = phase + 2 * std::numbers::pi * (i + rng.uniform(-0.2, 0.2)) / k;
-    v.push_back(pt(cx + 0.5 * diameter * std::cos(a), cy + 0.5 * diameter * std::sin(a)));
+    v.push_back(planner::vec2(cx + 0.5 * diameter * std::cos(a), cy + 0.5 * diameter * std::sin(a)));
   }
   return planner::ConvexPolytope::polygon(v);
 }
@@ -381,7 +376,7 @@ planner::Scenario polygonGrid(int n, std::uint64_t seed) {
   }
   std::vector<VecX> spots;
   for (int i = 1; i < n; ++i)
-    for (int j = 1; j < n; ++j) spots.push_back(pt(i, j));
+    for (int j = 1; j < n; ++j) spots.push_back(planner::vec2(i, j));
   addPatrols(sc, rng, spots);
   return sc;
 }

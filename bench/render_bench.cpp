@@ -20,14 +20,10 @@
 #include "stplan/render/renderer.h"
 
 using namespace stplan;
+using planner::vec2;
 
 namespace {
 
-planner::VecX vec2(double x, double y) {
-  planner::VecX v(2);
-  v << x, y;
-  return v;
-}
 
 /// A 20 m x 20 m field; seeded, so every run and machine draws the same scene.
 planner::Scenario makeScene(int obstacles, std::uint64_t seed) {

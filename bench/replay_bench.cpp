@@ -21,14 +21,10 @@
 #include "stplan/sim/replay.h"
 
 using namespace stplan;
+using planner::vec2;
 
 namespace {
 
-planner::VecX vec2(double x, double y) {
-  planner::VecX v(2);
-  v << x, y;
-  return v;
-}
 
 /// A 20 m x 20 m field of boxes and hexagons, each moving on 1 to 3 pieces
 /// that end by t = 14 s, and a robot crossing it in 14 s on a zig-zag.

@@ -70,9 +70,11 @@ Outcome runOne(const std::string& stem, const planner::Scenario& sc, const plann
   sim::VerifyOptions vopt;
   vopt.replay = ropt;
   vopt.replay_invalid = false;
+  vopt.after_exact = [&](const planner::CheckReport& exact) {
+    write(".check.json", io::checkReportToJson(effective, exact));
+  };
   const sim::Verification v = sim::verifyTrajectory(effective, plan.trajectory, vopt);
   const planner::CheckReport& exact = v.exact;
-  write(".check.json", io::checkReportToJson(effective, exact));
   if (!exact.valid) {
     fail(o, "invalid", "exact check: " + (exact.problems.empty() ? std::string("invalid") : exact.problems.front()),
          joined(exact.problems));

@@ -1,5 +1,6 @@
 # stplan::render — OSMesa frames, PNG and video; the only OpenGL user.
-add_library(stplan_render
+stplan_library(render
+  SOURCES
   src/image.cpp
   src/png.cpp
   src/gl_loader.cpp
@@ -12,16 +13,8 @@ add_library(stplan_render
   src/renderer.cpp
   src/motion.cpp
   src/video.cpp
-)
-add_library(stplan::render ALIAS stplan_render)
-set_target_properties(stplan_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
-target_include_directories(stplan_render
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE src)
-# stplan_io only for its atomic file writer.
-target_link_libraries(stplan_render
   PUBLIC stplan_geometry
-  PRIVATE stplan_io Freetype::Freetype PNG::PNG ${CMAKE_DL_LIBS})
+  PRIVATE stplan_io Freetype::Freetype PNG::PNG ${CMAKE_DL_LIBS})  # io: the atomic file writer
 # libOSMesa is opened at run time by its soname (src/gl.h): its headers at
 # build time, the library only when a frame is drawn.
 target_include_directories(stplan_render PRIVATE ${OSMESA_INCLUDE_DIRS})

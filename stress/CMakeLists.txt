@@ -1,7 +1,8 @@
 # stplan::stress — random-field stress runs through the whole pipeline
 # (plan, exact check, Box2D replay) with the report; the one place that
 # joins planner, io, sim and render.
-add_library(stplan_stress
+stplan_library(stress
+  SOURCES
   src/options.cpp
   src/flat_object.cpp
   src/result.cpp
@@ -19,13 +20,6 @@ add_library(stplan_stress
   src/charts.cpp
   src/summary_image.cpp
   src/report_html.cpp
-)
-add_library(stplan::stress ALIAS stplan_stress)
-set_target_properties(stplan_stress PROPERTIES EXPORT_NAME stress POSITION_INDEPENDENT_CODE ON)
-target_include_directories(stplan_stress
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE src)
-target_link_libraries(stplan_stress
   PUBLIC stplan_fields stplan_render
   PRIVATE stplan_planner stplan_io stplan_sim nlohmann_json::nlohmann_json)
 # std::thread needs no extra library: glibc >= 2.34 (Debian 12) has pthreads in libc,

@@ -27,11 +27,6 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
-VecX point(double x, double y) {
-  VecX p(2);
-  p << x, y;
-  return p;
-}
 
 ConvexPolytope randomPolygon(Rng& rng, const VecX& center, double diameter) {
   const int n = rng.integer(3, 8);
@@ -51,11 +46,11 @@ ConvexPolytope randomPolygon(Rng& rng, const VecX& center, double diameter) {
   // Make sure the centre is inside (no gap above pi), for a well-rounded shape.
   for (std::size_t i = 0; i < angles.size(); ++i) {
     const double next = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * std::numbers::pi;
-    if (next - angles[i] > std::numbers::pi) return ConvexPolytope::box(center, point(diameter / 2, diameter / 2));
+    if (next - angles[i] > std::numbers::pi) return ConvexPolytope::box(center, vec2(diameter / 2, diameter / 2));
   }
   std::vector<VecX> vertices;
   for (double a : angles) {
-    vertices.push_back(center + point(std::cos(a), std::sin(a)) * (diameter / 2));
+    vertices.push_back(center + vec2(std::cos(a), std::sin(a)) * (diameter / 2));
   }
   return ConvexPolytope::polygon(vertices);
 }
@@ -70,10 +65,10 @@ Scenario generateField(const FieldOptions& o) {
                    std::to_string(o.max_pieces) + " motion pieces each, speed ratio " +
                    std::to_string(o.speed_ratio);
   const double w = o.workspace;
-  sc.workspace.min = point(0, 0);
-  sc.workspace.max = point(w, w);
-  sc.robot.start = point(rng.uniform(0.02, 0.1) * w, rng.uniform(0.1, 0.9) * w);
-  sc.robot.goal = point(rng.uniform(0.9, 0.98) * w, rng.uniform(0.1, 0.9) * w);
+  sc.workspace.min = vec2(0, 0);
+  sc.workspace.max = vec2(w, w);
+  sc.robot.start = vec2(rng.uniform(0.02, 0.1) * w, rng.uniform(0.1, 0.9) * w);
+  sc.robot.goal = vec2(rng.uniform(0.9, 0.98) * w, rng.uniform(0.1, 0.9) * w);
   sc.robot.vmax = o.vmax;
   sc.robot.radius = o.radius;
   sc.robot.safety_margin = o.safety_margin;
@@ -83,17 +78,17 @@ Scenario generateField(const FieldOptions& o) {
   for (int j = 0; j < o.obstacles; ++j) {
     for (int attempt = 0; attempt < 100; ++attempt) {
       const double size = rng.uniform(o.min_size, o.max_size);
-      const VecX center = point(rng.uniform(0, w), rng.uniform(0, w));
+      const VecX center = vec2(rng.uniform(0, w), rng.uniform(0, w));
       const bool polygon = o.polygons && (!o.boxes || rng.uniform(0, 1) < 0.5);
       Obstacle ob{std::to_string(j), polygon ? ShapeKind::kPolygon : ShapeKind::kBox,
                   polygon ? randomPolygon(rng, center, size)
-                          : ConvexPolytope::box(center, point(size / 2, rng.uniform(0.5, 1.0) * size / 2)),
+                          : ConvexPolytope::box(center, vec2(size / 2, rng.uniform(0.5, 1.0) * size / 2)),
                   {}};
       const int pieces = rng.integer(1, std::max(1, o.max_pieces));
       for (int k = 0; k < pieces; ++k) {
         MotionPiece piece;
         piece.duration = rng.uniform(1.0, 6.0);
-        piece.velocity = point(rng.uniform(-vmax_obstacle, vmax_obstacle), rng.uniform(-vmax_obstacle, vmax_obstacle));
+        piece.velocity = vec2(rng.uniform(-vmax_obstacle, vmax_obstacle), rng.uniform(-vmax_obstacle, vmax_obstacle));
         ob.motion.push_back(piece);
       }
       const double rest = ob.restTime();

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "obstacle_shape.h"
@@ -44,13 +43,6 @@ namespace {
 // An obstacle is culled only when it is out of reach for this many steps
 // (taking it out and back costs about as much as a few steps in the world).
 constexpr double kCullSteps = 10.0;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 /// The robot's motion during one step interval: linear on one trajectory
 /// segment (a resting "segment" after the arrival).
@@ -137,7 +129,7 @@ class Replay {
     while (!clock_->done()) {
       if (opt_.should_stop && r_.steps % 256 == 0 && opt_.should_stop()) {
         r_.stopped = true;
-        r_.problems.push_back("replay stopped at t = " + num(t_prev) + " s, before its end");
+        r_.problems.push_back("replay stopped at t = " + planner::formatNumber(t_prev) + " s, before its end");
         return r_;
       }
       const double t = clock_->next();
@@ -191,7 +183,7 @@ class Replay {
     r_.t_end = std::max(r_.t_begin, internal::replayEndTime(sc_, shapes_, tr_, touch_distance_ + kReachMargin));
     clock_.emplace(sc_, tr_, r_.t_begin, r_.t_end, opt_.dt);
     if (clock_->count() > opt_.max_steps) {
-      throw std::invalid_argument("dt: the replay up to t = " + num(r_.t_end) + " s would need " +
+      throw std::invalid_argument("dt: the replay up to t = " + planner::formatNumber(r_.t_end) + " s would need " +
                                   std::to_string(clock_->count()) + " steps, more than the limit of " +
                                   std::to_string(opt_.max_steps));
     }

@@ -1,7 +1,6 @@
 #include "stplan/sim/verification.h"
 
 #include <chrono>
-#include <sstream>
 #include <stdexcept>
 
 namespace stplan::sim {
@@ -15,11 +14,9 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 }  // namespace
 
 std::string describe(const ContactEvent& c) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "contact with obstacle " << c.id << " at t = " << c.t << " s, robot at (" << c.position[0] << ", "
-    << c.position[1] << ") [" << toString(c.source) << "]";
-  return s.str();
+  using planner::formatNumber;
+  return "contact with obstacle " + c.id + " at t = " + formatNumber(c.t) + " s, robot at (" +
+         formatNumber(c.position[0]) + ", " + formatNumber(c.position[1]) + ") [" + toString(c.source) + "]";
 }
 
 std::string Verification::firstProblem() const {
@@ -36,6 +33,7 @@ Verification verifyTrajectory(const planner::Scenario& scenario, const planner::
   auto t0 = Clock::now();
   v.exact = planner::checkTrajectory(scenario, trajectory);
   v.exact_seconds = secondsSince(t0);
+  if (options.after_exact) options.after_exact(v.exact);
   if (scenario.dim() != 2 || (!v.exact.valid && !options.replay_invalid)) return v;
   t0 = Clock::now();
   try {

@@ -11,13 +11,6 @@ namespace stplan::planner {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 /// One straight piece of the robot's motion; the last one is the rest at the
 /// goal, which lasts for ever.
 struct RobotSegment {
@@ -43,13 +36,20 @@ std::vector<RobotSegment> robotSegments(const Trajectory& tr) {
 
 }  // namespace
 
+std::string formatNumber(double value) {
+  std::ostringstream s;
+  s.precision(10);
+  s << value;
+  return s.str();
+}
+
 KinematicChecks checkKinematics(const Scenario& sc, const Trajectory& tr, const CheckOptions& opt) {
   const Robot& robot = sc.robot;
   KinematicChecks r;
   if (std::abs(tr.front().t - robot.start_time) > 1e-9) {
     r.time_ok = false;
-    r.problems.push_back("trajectory[0]: starts at t = " + fmt(tr.front().t) +
-                         ", not at robot.start_time = " + fmt(robot.start_time));
+    r.problems.push_back("trajectory[0]: starts at t = " + formatNumber(tr.front().t) +
+                         ", not at robot.start_time = " + formatNumber(robot.start_time));
   }
   for (std::size_t i = 0; i < tr.size(); ++i) {
     if (!sc.workspace.contains(tr[i].x, opt.endpoint_tolerance)) {
@@ -68,8 +68,8 @@ KinematicChecks checkKinematics(const Scenario& sc, const Trajectory& tr, const 
     if (step > robot.vmax * dt * (1.0 + opt.speed_tolerance) + 1e-12) {
       if (r.speed_ok) {
         r.problems.push_back("trajectory[" + std::to_string(i) + "]: speed " +
-                             (dt > 0.0 ? fmt(step / dt) + " m/s" : std::string("infinite")) + " exceeds vmax " +
-                             fmt(robot.vmax));
+                             (dt > 0.0 ? formatNumber(step / dt) + " m/s" : std::string("infinite")) + " exceeds vmax " +
+                             formatNumber(robot.vmax));
       }
       r.speed_ok = false;
     }
@@ -77,7 +77,7 @@ KinematicChecks checkKinematics(const Scenario& sc, const Trajectory& tr, const 
   const double arrival = tr.back().t;
   if (sc.horizon && arrival > *sc.horizon + 1e-9) {
     r.time_ok = false;
-    r.problems.push_back("trajectory: arrives at t = " + fmt(arrival) + " after the horizon " + fmt(*sc.horizon));
+    r.problems.push_back("trajectory: arrives at t = " + formatNumber(arrival) + " after the horizon " + formatNumber(*sc.horizon));
   }
   r.starts_at_start = (tr.front().x - robot.start).norm() <= opt.endpoint_tolerance;
   if (!r.starts_at_start) r.problems.push_back("trajectory[0]: not at robot.start");
@@ -86,8 +86,8 @@ KinematicChecks checkKinematics(const Scenario& sc, const Trajectory& tr, const 
   if (sc.objective.type == ObjectiveType::kFixedTime && sc.objective.final_time &&
       std::abs(arrival - *sc.objective.final_time) > opt.endpoint_tolerance) {
     r.objective_ok = false;
-    r.problems.push_back("trajectory: arrives at t = " + fmt(arrival) + ", objective.final_time is " +
-                         fmt(*sc.objective.final_time));
+    r.problems.push_back("trajectory: arrives at t = " + formatNumber(arrival) + ", objective.final_time is " +
+                         formatNumber(*sc.objective.final_time));
   }
   return r;
 }
@@ -182,8 +182,8 @@ CheckReport checkTrajectory(const Scenario& sc, const Trajectory& tr, const Chec
   std::stable_sort(r.contacts.begin(), r.contacts.end(),
                    [](const Contact& a, const Contact& b) { return a.t < b.t; });
   for (const Contact& c : r.contacts) {
-    r.problems.push_back("collision with obstacle " + c.id + " at t = " + fmt(c.t) +
-                         " (depth " + fmt(c.depth) + " m)");
+    r.problems.push_back("collision with obstacle " + c.id + " at t = " + formatNumber(c.t) +
+                         " (depth " + formatNumber(c.depth) + " m)");
   }
   if (!r.safe_at_goal) r.problems.push_back("an obstacle hits the robot while it rests at the goal");
   r.valid = r.collision_free && r.speed_ok && r.time_ok && r.workspace_ok && r.starts_at_start &&

@@ -46,6 +46,9 @@ struct CheckReport {
   long intervals = 0;            ///< segment x obstacle-piece intervals tested
 };
 
+/// A number in problem lines: 10 significant digits, e.g. "1.234567891".
+std::string formatNumber(double value);
+
 /// The checks of a trajectory that need no obstacle: timing, speed,
 /// workspace, start, goal and objective. Part of checkTrajectory(); the
 /// Box2D replay makes the same ones.

@@ -12,4 +12,11 @@ inline constexpr int kMaxDim = 4;
 /// Dynamic size with a fixed capacity, so it never allocates.
 using VecX = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDim, 1>;
 
+/// The 2D point (x, y).
+inline VecX vec2(double x, double y) {
+  VecX v(2);
+  v << x, y;
+  return v;
+}
+
 }  // namespace stplan::planner

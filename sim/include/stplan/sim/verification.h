@@ -3,6 +3,7 @@
 // `figure4`, the stress runner and the Python package.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -32,6 +33,9 @@ struct VerifyOptions {
   /// Replay a plan that the exact checker refused too (stress runs compare
   /// both verdicts); otherwise the replay runs only after a pass.
   bool replay_invalid = true;
+  /// Called with the exact report before the replay starts (to write it
+  /// while the replay runs).
+  std::function<void(const planner::CheckReport&)> after_exact;
 };
 
 /// Checks `trajectory` exactly for `scenario` (with the planner's overrides

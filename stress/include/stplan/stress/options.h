@@ -38,7 +38,7 @@ struct StressOptions {
 /// with a 0.02 m safety margin. Box2D's polygons carry a 0.01 m skin, so a
 /// plan that grazes an obstacle (margin 0) is a contact in the replay and a
 /// pass in the exact checker; with a margin above the skin both must pass
-/// (README, "The band").
+/// (docs/replay.md, the band).
 fields::FieldOptions defaultStressField();
 
 /// "20", "5,10,20", "3..20" or "3-20" (a range expands to every count in

@@ -53,7 +53,7 @@ struct ScenarioResult {
   Verdict replay = Verdict::kNotRun;
   std::optional<double> exact_min_clearance;   ///< m, exact checker
   std::optional<double> replay_min_clearance;  ///< m, Box2D replay (sampled)
-  /// The exact clearance lies in the replay's band where README allows the
+  /// The exact clearance lies in the replay's band where docs/replay.md allows the
   /// verdicts to differ; still counted as a disagreement when they do.
   bool in_band = false;
   long replay_steps = 0;

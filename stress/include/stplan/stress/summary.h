@@ -53,7 +53,7 @@ struct Summary {
   long exact_collisions = 0;
   long replay_collisions = 0;
   long disagreements = 0;         ///< exact and replay verdicts differ
-  long disagreements_in_band = 0; ///< ... with the clearance in the band where README allows it
+  long disagreements_in_band = 0; ///< ... with the clearance in the band where docs/replay.md allows it
   long invalid = 0;               ///< a kinematic check failed
   long errors = 0;                ///< a checker could not run
   long fatal = 0;                 ///< scenarios that fail the run (all but no_plan failures)
