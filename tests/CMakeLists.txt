@@ -113,11 +113,10 @@ add_dependencies(test_stress_cli stplan)
 
 # The Slurm scripts on a real single-node Slurm brought up from Debian's
 # slurm-wlm and munge (skipped, saying why, without them or without root).
-# Left out of the sanitizer pass: it tests the scripts and the daemons'
-# handling of the shards, and the code it runs is covered there by the
-# stress tests. Its waits add up to 960 s at most, under the timeout, so it
-# always stops its daemons itself.
+# It runs in the sanitizer pass too (about 30 s either way): the jobs then
+# run the sanitized stplan. Its waits add up to 960 s at most, under the
+# timeout, so it always stops its daemons itself.
 add_test(NAME stress_slurm
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/stress_slurm_test.sh $<TARGET_FILE:stplan>)
 set_tests_properties(stress_slurm PROPERTIES
-  LABELS "slurm;no_sanitizer" SKIP_RETURN_CODE 77 TIMEOUT 1080 PROCESSORS 2)
+  LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1080 PROCESSORS 2)
