@@ -160,15 +160,10 @@ class Replay {
       }
     }
     planner::KinematicChecks k = planner::checkKinematics(sc_, tr_);
-    r_.time_ok = k.time_ok;
-    r_.speed_ok = k.speed_ok;
-    r_.workspace_ok = k.workspace_ok;
-    r_.starts_at_start = k.starts_at_start;
-    r_.reaches_goal = k.reaches_goal;
-    r_.objective_ok = k.objective_ok;
-    r_.problems = std::move(k.problems);
-    if (!k.monotone) r_.problems.push_back("trajectory: not replayed (time runs backwards)");
-    return k.monotone;
+    const bool monotone = k.monotone;
+    planner::fillKinematics(std::move(k), r_);
+    if (!monotone) r_.problems.push_back("trajectory: not replayed (time runs backwards)");
+    return monotone;
   }
 
   // The shapes, the step clock, the float band, the world and the

@@ -98,14 +98,7 @@ CheckReport checkTrajectory(const Scenario& sc, const Trajectory& tr, const Chec
     r.problems.push_back("trajectory: empty");
     return r;
   }
-  KinematicChecks k = checkKinematics(sc, tr, opt);
-  r.speed_ok = k.speed_ok;
-  r.time_ok = k.time_ok;
-  r.workspace_ok = k.workspace_ok;
-  r.starts_at_start = k.starts_at_start;
-  r.reaches_goal = k.reaches_goal;
-  r.objective_ok = k.objective_ok;
-  r.problems = std::move(k.problems);
+  fillKinematics(checkKinematics(sc, tr, opt), r);
 
   const double radius = sc.robot.radius;
   const double threshold = radius - opt.tolerance;

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stplan/planner/scenario.h"
@@ -65,6 +66,19 @@ struct KinematicChecks {
 /// `trajectory` must not be empty.
 KinematicChecks checkKinematics(const Scenario& scenario, const Trajectory& trajectory,
                                 const CheckOptions& options = {});
+
+/// Moves the checks into a report that has the same fields (CheckReport,
+/// sim::ReplayReport); its problem lines are replaced.
+template <typename Report>
+void fillKinematics(KinematicChecks&& k, Report& report) {
+  report.speed_ok = k.speed_ok;
+  report.time_ok = k.time_ok;
+  report.workspace_ok = k.workspace_ok;
+  report.starts_at_start = k.starts_at_start;
+  report.reaches_goal = k.reaches_goal;
+  report.objective_ok = k.objective_ok;
+  report.problems = std::move(k.problems);
+}
 
 /// Decides exactly whether `trajectory` is a valid plan for `scenario`:
 /// for every segment and obstacle piece (and the rest at the goal after
