@@ -21,7 +21,10 @@ double freeSpaceLowerBound(const Scenario& sc) {
   const Robot& robot = sc.robot;
   const VecX dx = robot.goal - robot.start;
   const double dist = robot.speed_norm == SpeedNorm::kInf ? dx.cwiseAbs().maxCoeff() : dx.norm();
-  const double t_free = robot.start_time + dist / robot.vmax;
+  // The checker lets a plan exceed vmax by its relative speed tolerance, so a
+  // valid plan may arrive that much before dist / vmax (and the LP's own
+  // arrival can round an ulp below it): the bound allows for both.
+  const double t_free = robot.start_time + dist / (robot.vmax * (1.0 + CheckOptions{}.speed_tolerance));
 
   // Only obstacles whose conservatively grown space-time pieces ever cover
   // the goal can make resting there unsafe (the grown polytopes hold body +

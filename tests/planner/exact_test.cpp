@@ -123,7 +123,8 @@ TEST(Exact, EuclideanDiscAroundAMovingBox) {
   // The warm start fits into k segments, so the optimum is no later than it.
   EXPECT_LE(p.arrivalTime(), normal.arrivalTime() + 1e-6);
   // The Euclidean free-space bound (10 s) is below both; the polygon's is not used.
-  EXPECT_DOUBLE_EQ(p.stats.at("lower_bound"), 10.0);
+  EXPECT_NEAR(p.stats.at("lower_bound"), 10.0, 2e-6);
+  EXPECT_LE(p.stats.at("lower_bound"), 10.0);
   EXPECT_LE(normal.stats.at("lower_bound"), p.arrivalTime());
 }
 

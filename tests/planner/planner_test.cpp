@@ -1,6 +1,8 @@
 // Planner behaviour on small hand-made cases and on seeded random fields.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <cmath>
 
 #include "stplan/io/io.h"
@@ -22,8 +24,30 @@ TEST(Planner, FreeSpaceIsAStraightLineAtFullSpeed) {
   const Plan p = plan(sc);
   ASSERT_EQ(p.status, PlanStatus::kSolved);
   EXPECT_NEAR(p.arrivalTime(), 10.0, 1e-9);  // per-axis limit: max(|dx|, |dy|) / vmax
-  EXPECT_DOUBLE_EQ(p.stats.at("lower_bound"), p.arrivalTime());
+  EXPECT_LE(p.stats.at("lower_bound"), p.arrivalTime());
+  EXPECT_NEAR(p.stats.at("lower_bound"), p.arrivalTime(), 1e-6);
   EXPECT_EQ(p.trajectory.size(), 2u);
+}
+
+// Where the plan runs at full speed along the free-space path, the LP's
+// arrival may round below start + distance / vmax: the bound must not.
+TEST(Planner, LowerBoundNeverAboveTheArrivalEvenByRounding) {
+  int at_speed = 0;
+  for (std::uint64_t seed = 5000; seed < 5010; ++seed) {
+    FieldOptions f;
+    f.seed = seed;
+    f.obstacles = 20;
+    f.max_pieces = 4;
+    f.polygons = true;
+    f.speed_ratio = 2.0;
+    f.workspace = 20.0;
+    const Plan p = plan(generateField(f));
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    EXPECT_LE(p.stats.at("lower_bound"), p.arrivalTime()) << "seed " << seed;
+    EXPECT_GE(p.stats.at("optimality_gap"), 0.0) << "seed " << seed;
+    at_speed += p.arrivalTime() - p.stats.at("lower_bound") < 1e-5;
+  }
+  EXPECT_GE(at_speed, 5);  // the case that matters is common in these fields
 }
 
 TEST(Planner, EuclideanLimitIsNeverExceeded) {

@@ -66,8 +66,8 @@ std::string outputOf(std::uint64_t seed, int obstacles, bool polygons) {
 TEST(PinnedOutput, TwoSeededFieldsPlanAndReplayToTheSameBytes) {
   const std::uint64_t boxes = fnv1a(outputOf(4242, 12, false));
   const std::uint64_t polygons = fnv1a(outputOf(4343, 16, true));
-  EXPECT_EQ(boxes, 0x2dd78327e7d9693full) << std::hex << "boxes: 0x" << boxes;
-  EXPECT_EQ(polygons, 0x969c6baf78f8674dull) << std::hex << "polygons: 0x" << polygons;
+  EXPECT_EQ(boxes, 0xabce7f6ed00a9ef3ull) << std::hex << "boxes: 0x" << boxes;
+  EXPECT_EQ(polygons, 0xc7cfd7cbab31d0a7ull) << std::hex << "polygons: 0x" << polygons;
 }
 
 }  // namespace
