@@ -17,6 +17,9 @@
 // here, in an object every renderer links, so every program using the
 // renderer gets it; a program of its own suppressions must list this too.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+// And without the "Suppressions used" table at exit: a command's stderr
+// stays the one line it printed.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
 
 namespace stplan::render::internal {
